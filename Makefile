@@ -1,0 +1,45 @@
+# The two set-up commands of the README:
+#   make sim    install what is missing, build, run the main job
+#   make test   install what is missing, build and run every test (host release,
+#               allocation-check, ASan+UBSan and the aarch64 cross build under qemu)
+JOBS ?= $(shell nproc)
+CTEST_JOBS ?= $(JOBS)
+
+.PHONY: sim test deps build test-release test-alloc test-asan test-aarch64 bench clean
+
+deps:
+	scripts/install-deps.sh --cross
+
+build: deps
+	cmake --preset release
+	cmake --build --preset release -j $(JOBS)
+
+sim: build
+	scripts/main-job.sh build/release
+
+test: deps test-release test-alloc test-asan test-aarch64
+	@echo "make test: all suites passed"
+
+test-release: build
+	ctest --preset release -j $(CTEST_JOBS)
+
+test-alloc: deps
+	cmake --preset alloc
+	cmake --build --preset alloc -j $(JOBS)
+	ctest --preset alloc -j $(CTEST_JOBS)
+
+test-asan: deps
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(CTEST_JOBS)
+
+test-aarch64: deps
+	cmake --preset aarch64
+	cmake --build --preset aarch64 -j $(JOBS)
+	ctest --preset aarch64 -j $(CTEST_JOBS)
+
+bench: build
+	scripts/run-benchmarks.sh build/release
+
+clean:
+	rm -rf build

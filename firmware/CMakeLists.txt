@@ -1,0 +1,1 @@
+# ramo-firmware — supervisor, cycle executor, perception hand-off (issue 9).

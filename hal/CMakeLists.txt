@@ -1,0 +1,1 @@
+# ramo::hal — CAN frame, CanBus transports, CiA 402 drives, skin codec.
