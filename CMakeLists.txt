@@ -11,6 +11,7 @@ option(RAMO_ALLOC_CHECK "Define EIGEN_RUNTIME_NO_MALLOC so core can forbid Eigen
 option(RAMO_BUILD_TOOLS "Build the config loaders, firmware, host-sim and the ramo CLI (needs yaml-cpp, urdfdom, CLI11, nlohmann-json)" ON)
 option(RAMO_BUILD_TESTS "Build the tests" ON)
 option(RAMO_BUILD_BENCHMARKS "Build the Google Benchmark targets (need orocos-kdl, nanoflann)" ON)
+option(RAMO_FUZZ "Build the libFuzzer targets (clang only) and run each briefly as a test" OFF)
 option(RAMO_ORACLES "Build the oracle tests and anchors against orocos-kdl / nanoflann" ON)
 set(RAMO_MARCH "" CACHE STRING "Value for -march= on the release build (e.g. x86-64-v3 for the industrial PC); empty = compiler default")
 

@@ -61,8 +61,6 @@ int runFk(const FkOptions& o) {
   return kExitOk;
 }
 
-}  // namespace
-
 void addFkCommand(CLI::App& app, Runner& run) {
   auto opts = std::make_shared<FkOptions>();
   CLI::App* cmd = app.add_subcommand("fk", "forward kinematics and Jacobian of a URDF chain, as JSON");
@@ -72,5 +70,9 @@ void addFkCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--q", opts->q, "joint positions, rad or m, comma separated")->required()->delimiter(',');
   cmd->callback([&run, opts] { run = [opts] { return runFk(*opts); }; });
 }
+
+const CommandRegistrar kRegisterFk(addFkCommand);
+
+}  // namespace
 
 }  // namespace ramo::cli

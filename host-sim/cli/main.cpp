@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ramo — Reactive Approach Motions towards allowable manifolds (host tools and simulator)"};
   app.require_subcommand(1);
   ramo::cli::Runner run;
-  ramo::cli::addFkCommand(app, run);
+  for (ramo::cli::CommandFactory f : ramo::cli::commandRegistry()) f(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

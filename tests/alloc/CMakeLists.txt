@@ -1,4 +1,5 @@
-# The allocation guard replaces malloc/operator new; sanitizers own those, so skip there.
+# The allocation guard replaces malloc/operator new; sanitizers own those, so the
+# allocation tests are not built there. Each area adds its tests in a fragment (*.cmake).
 if(NOT RAMO_SANITIZED)
   add_library(ramo_alloc_guard STATIC alloc_guard.cpp)
   target_include_directories(ramo_alloc_guard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -6,4 +7,9 @@ if(NOT RAMO_SANITIZED)
   target_compile_options(ramo_alloc_guard PRIVATE -Wno-missing-declarations)
   ramo_add_test(test_alloc_guard SOURCES alloc_guard_test.cpp LIBS ramo_alloc_guard LABELS alloc)
   ramo_add_test(test_alloc_core SOURCES alloc_core_test.cpp LIBS ramo::core ramo_alloc_guard LABELS alloc)
+
+  file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+  foreach(_f IN LISTS _ramo_fragments)
+    include(${_f})
+  endforeach()
 endif()

@@ -1,3 +1,4 @@
+# Google Benchmark targets (not tests: speed lives here). Fragments per area (*.cmake).
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -10,8 +11,7 @@ function(ramo_add_benchmark name)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-if(RAMO_BUILD_TOOLS)
-  ramo_add_benchmark(bench_kinematics SOURCES kinematics_bench.cpp
-    LIBS ramo::config ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
-  target_include_directories(bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-endif()
+file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(_f IN LISTS _ramo_fragments)
+  include(${_f})
+endforeach()

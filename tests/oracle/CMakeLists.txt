@@ -1,4 +1,7 @@
+# Oracle tests: ramo against an independent reference. Fragments per area (*.cmake).
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
-ramo_add_test(test_oracle_kinematics SOURCES kinematics_kdl_test.cpp LIBS ramo::config ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} LABELS oracle)
-target_include_directories(test_oracle_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(_f IN LISTS _ramo_fragments)
+  include(${_f})
+endforeach()

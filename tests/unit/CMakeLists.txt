@@ -1,5 +1,6 @@
-ramo_add_test(test_so3 SOURCES so3_test.cpp LIBS ramo::core LABELS unit)
-ramo_add_test(test_chain SOURCES chain_test.cpp LIBS ramo::core LABELS unit)
-if(RAMO_BUILD_TOOLS)
-  ramo_add_test(test_urdf_loader SOURCES urdf_loader_test.cpp LIBS ramo::config LABELS unit)
-endif()
+# Unit tests. Each area adds its tests in its own fragment (e.g. qp.cmake) so areas
+# never edit the same file.
+file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(_f IN LISTS _ramo_fragments)
+  include(${_f})
+endforeach()
