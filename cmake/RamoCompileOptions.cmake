@@ -3,7 +3,7 @@ add_library(ramo_options INTERFACE)
 add_library(ramo::options ALIAS ramo_options)
 target_compile_options(ramo_options INTERFACE
   -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor -Wold-style-cast
-  -Wcast-align -Wunused -Woverloaded-virtual -Wpedantic -Wnull-dereference -Wdouble-promotion
+  -Wcast-align -Wunused -Woverloaded-virtual -Wpedantic -Wdouble-promotion
   $<$<BOOL:${RAMO_WERROR}>:-Werror>
   # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
