@@ -71,7 +71,7 @@ ManifoldStatus normalFrame(const SurfacePoint& p, const Mat3& R0_obj, NormalFram
       dw_ds = 6.0 * t * (1.0 - t) / (kBlendHigh - kBlendLow);
     }
     // Minimal-rotation fallback b = Rmin(z0 -> z) x0 = x0 + k x x0 + k x (k x x0) / (1 + c0),
-    // k = z0 x z, c0 = z0 . z. In the band |c0| <= kBlendHigh, so 1 + c0 >= 0.7.
+    // k = z0 x z, c0 = z0 . z. In the band |c0| <= kBlendHigh, so 1 + c0 >= 0.5.
     const double c0 = z0.dot(z);
     const double inv = 1.0 / (1.0 + c0);
     const Vec3 k = z0.cross(z);

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "ramo/core/dims.hpp"
 #include "ramo/core/manifold/any_surface.hpp"
 #include "ramo/core/manifold/normal_frame.hpp"
 #include "ramo/core/manifold/tool_dofs.hpp"
@@ -59,6 +60,10 @@ struct AllowableManifold {
   Mat3 reference_obj = Mat3::Identity();
   ManifoldBounds<T> bounds{};
 };
+
+/// The manifold of deployment D (the controller's type): T = D::kToolDofs, surface from the YAML.
+template <class D>
+using ManifoldFor = AllowableManifold<D::kToolDofs, AnySurface>;
 
 /// Sets ^obj R_0 = R_obj^T R_tf(t = 0) (start-up / task start, not per cycle).
 template <int T, Surface S>

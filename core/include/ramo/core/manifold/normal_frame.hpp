@@ -18,7 +18,7 @@
 /// (x_0 carried by the smallest rotation that turns the initial tool axis z_0 onto the
 /// normal). b is perpendicular to z_perp, unit, and smooth except at z_perp = -z_0.
 /// Result, proven in docs/manifold.md and tested:
-///   - s >= kBlendHigh (the normal at least ~17.5 deg away from x_0): exactly eq. (8);
+///   - s >= kBlendHigh (the normal at least 30 deg away from x_0): exactly eq. (8);
 ///   - for every normal with z_perp . z_0 >= 0 (the surface faces the tool's initial
 ///     approach direction, which is where grasps are taken), including z_perp = +-x_0,
 ///     the frame is well-defined, orthonormal and C1;
@@ -45,8 +45,8 @@ enum class ManifoldStatus : std::int8_t {
 
 /// s = |x_0 - (x_0 . z) z| below which the blend starts / is complete (dimensionless, = sin of
 /// the angle between x_0 and the normal).
-inline constexpr double kBlendHigh = 0.3;
-inline constexpr double kBlendLow = 0.1;
+inline constexpr double kBlendHigh = 0.5;
+inline constexpr double kBlendLow = 0.0;
 /// |g_u x g_v| (m^2) below which a surface point counts as singular.
 inline constexpr double kSingularCrossNorm = 1e-12;
 
