@@ -123,12 +123,16 @@ TEST(TaskManifoldLoader, ShippedTasksLoadForTheirDeployments) {
   const auto b = config::loadTaskManifold<SuctionDims::kToolDofs>(test::sourcePath("config/tasks/suction_sphere.yaml"));
   ASSERT_NE(b.manifold.surface.get<Sphere>(), nullptr);
   EXPECT_EQ(b.manifold.tool.dofs, suctionToolDofs().dofs);
-  // Both evaluate regularly over their whole bound box at the preferred values.
-  for (const auto& tm : {a}) {
+  // Both evaluate regularly over their whole bound box.
+  double min_weight = 1.0;
+  for (std::uint64_t i = 0; i < 500; ++i) {
     GoalPose<3> gp;
-    Eigen::Matrix<double, 5, 1> chi = tm.manifold.bounds.preferred;
-    EXPECT_EQ(goalPose(tm.manifold, tm.object_pose, chi, gp), ManifoldStatus::kOk);
+    Eigen::Matrix<double, 5, 1> chi;
+    if (!sampleChi(a.manifold, i, chi)) continue;
+    EXPECT_EQ(goalPose(a.manifold, a.object_pose, chi, gp), ManifoldStatus::kOk);
+    min_weight = std::min(min_weight, gp.normal.eq8_weight);
   }
+  EXPECT_GT(min_weight, 0.99);  // only the u bounds touch the blend band's edge
   GoalPose<1> gp;
   for (std::uint64_t i = 0; i < 200; ++i) {
     Eigen::Vector3d chi;
