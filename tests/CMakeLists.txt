@@ -16,6 +16,9 @@ function(ramo_add_test name)
   add_test(NAME ${name} COMMAND ${name})
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+    foreach(_label IN LISTS T_LABELS)
+      set_property(GLOBAL APPEND PROPERTY RAMO_TESTS_${_label} ${name})
+    endforeach()
   endif()
 endfunction()
 
@@ -31,3 +34,12 @@ add_subdirectory(fuzz)
 if(RAMO_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# One build target per label (e.g. `ramo_tests_alloc`), so a preset that runs only some
+# labels (the alloc-check build runs `alloc`) builds only those executables.
+foreach(_label alloc unit property oracle contract replay fuzz)
+  get_property(_tests GLOBAL PROPERTY RAMO_TESTS_${_label})
+  if(_tests)
+    add_custom_target(ramo_tests_${_label} DEPENDS ${_tests})
+  endif()
+endforeach()
