@@ -1,0 +1,175 @@
+#!/usr/bin/env python3
+"""Generates the shipped demonstration sets config/demos/{gripper,bin}/*.csv.
+
+Deterministic (fixed seeds, Python standard library only): running it again rewrites
+byte-identical files. Each demonstration imitates kinesthetic teaching with a hand-guided
+arm recorded by the robot controller (docs/learning.md):
+
+  rest at the start -> curved transfer to a pre-approach point (minimum-jerk speed)
+  -> short hesitation (pause) -> straight final approach (minimum-jerk) -> rest at the goal
+
+with a different duration and sampling rate per demonstration (100-500 Hz, 200-1000
+rows), a slow operator tremor (~1 mm) during the motion, timestamp jitter, and white
+sensor noise (0.15 mm) on every sample. A quaternion column (qx, qy, qz, qw) slerps from
+the start to the goal orientation; ramo learn ignores it.
+
+  A (gripper): approach along the outward normal of a cylinder's surface
+               (object axis z at x = 0.65 m, y = 0, grasp point on its -x side)
+  B (bin):     vertical entry into a tall bin (opening at z = 0.40 m) down to z = 0.12 m
+               (fig. 2 of the paper: variability largest along x, then y, then z)
+
+Usage: scripts/make_demos.py [OUTPUT_CONFIG_DIR]   (default: config/ beside this script)
+"""
+import math
+import os
+import random
+import sys
+
+NOISE_M = 0.15e-3  # white sensor noise, m (one sigma per axis)
+
+
+def min_jerk(tau):
+    tau = min(max(tau, 0.0), 1.0)
+    return tau ** 3 * (10.0 - 15.0 * tau + 6.0 * tau * tau)
+
+
+def lerp(a, b, u):
+    return [a[i] + (b[i] - a[i]) * u for i in range(3)]
+
+
+def bezier(p0, p1, p2, p3, u):
+    v = 1.0 - u
+    return [v ** 3 * p0[i] + 3 * v * v * u * p1[i] + 3 * v * u * u * p2[i] + u ** 3 * p3[i] for i in range(3)]
+
+
+def quat_from_axis_angle(axis, angle):
+    n = math.sqrt(sum(a * a for a in axis))
+    s = math.sin(0.5 * angle) / n
+    return [axis[0] * s, axis[1] * s, axis[2] * s, math.cos(0.5 * angle)]  # x y z w
+
+
+def quat_mul(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return [aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz]
+
+
+def slerp(q0, q1, u):
+    d = sum(q0[i] * q1[i] for i in range(4))
+    if d < 0.0:
+        q1 = [-c for c in q1]
+        d = -d
+    if d > 0.9995:
+        q = [q0[i] + u * (q1[i] - q0[i]) for i in range(4)]
+    else:
+        th = math.acos(d)
+        a = math.sin((1 - u) * th) / math.sin(th)
+        b = math.sin(u * th) / math.sin(th)
+        q = [a * q0[i] + b * q1[i] for i in range(4)]
+    n = math.sqrt(sum(c * c for c in q))
+    return [c / n for c in q]
+
+
+def demonstration(rng, start, mid, goal, start_dir, approach_len, q_start, q_goal, rate_hz, durations):
+    """Samples one demonstration. durations = (rest0, transfer, pause, approach, rest1), s."""
+    rest0, transfer, pause, approach, rest1 = durations
+    c1 = [start[i] + 0.35 * approach_len * start_dir[i] for i in range(3)]
+    direction = [goal[i] - mid[i] for i in range(3)]
+    n = math.sqrt(sum(d * d for d in direction))
+    c2 = [mid[i] - approach_len * direction[i] / n for i in range(3)]
+    total = rest0 + transfer + pause + approach + rest1
+    trem_f = rng.uniform(1.2, 2.2)  # Hz
+    trem_a = [rng.uniform(0.4e-3, 1.2e-3) for _ in range(3)]
+    trem_ph = [rng.uniform(0, 2 * math.pi) for _ in range(3)]
+    t0 = round(rng.uniform(3.0, 40.0), 3)  # the recorder's clock does not start at 0
+    rows = []
+    period = 1.0 / rate_hz
+    t = 0.0
+    while t <= total + 1e-9:
+        if t < rest0:
+            p, u_rot, moving = list(start), 0.0, 0.0
+        elif t < rest0 + transfer:
+            u = min_jerk((t - rest0) / transfer)
+            p, u_rot, moving = bezier(start, c1, c2, mid, u), 0.8 * u, math.sin(math.pi * u)
+        elif t < rest0 + transfer + pause:
+            p, u_rot, moving = list(mid), 0.8, 0.0
+        else:
+            u = min_jerk((t - rest0 - transfer - pause) / approach)
+            p, u_rot, moving = lerp(mid, goal, u), 0.8 + 0.2 * u, 0.3 * math.sin(math.pi * u)
+        for i in range(3):
+            p[i] += moving * trem_a[i] * math.sin(2 * math.pi * trem_f * t + trem_ph[i])
+            p[i] += rng.gauss(0.0, NOISE_M)
+        q = slerp(q_start, q_goal, u_rot)
+        q = quat_mul(quat_from_axis_angle([rng.gauss(0, 1), rng.gauss(0, 1), rng.gauss(0, 1)],
+                                          rng.gauss(0.0, 1e-3)), q)
+        rows.append((t0 + t, p, q))
+        t += period * (1.0 + rng.uniform(-0.02, 0.02))  # timestamp jitter of the logger
+    return rows
+
+
+HEADERS = ["t,x,y,z,qx,qy,qz,qw", "t,x,y,z,qx,qy,qz,qw", "t,qw,qx,qy,qz,x,y,z", "x,y,z,t,qx,qy,qz,qw",
+           "t,x,y,z,qx,qy,qz,qw"]
+
+
+def write_csv(path, rows, header, comment):
+    cols = header.split(",")
+    with open(path, "w", newline="\n") as f:
+        f.write("# " + comment + "\n")
+        f.write("# generated by scripts/make_demos.py (deterministic); t in s, x y z in m, quaternion x y z w\n")
+        f.write(header + "\n")
+        for t, p, q in rows:
+            vals = {"t": "%.4f" % t, "x": "%.5f" % p[0], "y": "%.5f" % p[1], "z": "%.5f" % p[2],
+                    "qx": "%.5f" % q[0], "qy": "%.5f" % q[1], "qz": "%.5f" % q[2], "qw": "%.5f" % q[3]}
+            f.write(",".join(vals[c] for c in cols) + "\n")
+
+
+# (rate Hz, (rest0, transfer, pause, approach, rest1) s): 200-1000 rows each.
+TIMING = [(250, (0.40, 1.60, 0.30, 0.90, 0.40)),
+          (200, (0.25, 2.10, 0.45, 1.10, 0.35)),
+          (500, (0.15, 1.00, 0.15, 0.50, 0.15)),
+          (100, (0.50, 2.40, 0.60, 1.30, 0.50)),
+          (300, (0.30, 1.35, 0.25, 0.70, 0.30))]
+
+
+def make_gripper(out_dir):
+    rng = random.Random(20240501)
+    q_start = quat_from_axis_angle([0, 1, 0], math.pi)          # tool z pointing down
+    q_goal = quat_from_axis_angle([0, 1, 0], 0.5 * math.pi)     # tool z along +x (the approach direction)
+    for n, (rate, dur) in enumerate(TIMING):
+        start = [0.30 + rng.uniform(-0.03, 0.03), -0.22 + rng.uniform(-0.03, 0.03), 0.45 + rng.uniform(-0.04, 0.04)]
+        goal = [0.61, rng.uniform(-0.003, 0.003), 0.25 + rng.uniform(-0.003, 0.003)]   # on the cylinder, normal -x
+        mid = [goal[0] - 0.12 + rng.uniform(-0.01, 0.01), goal[1], goal[2]]            # pre-grasp on the normal
+        rows = demonstration(rng, start, mid, goal, [0.3, 0.6, -0.5], rng.uniform(0.10, 0.16), q_start, q_goal,
+                             rate, dur)
+        write_csv(os.path.join(out_dir, "demo_%d.csv" % (n + 1)), rows, HEADERS[n],
+                  "use case A (gripper): linear approach along the surface normal of a cylinder, demonstration %d"
+                  % (n + 1))
+
+
+def make_bin(out_dir):
+    rng = random.Random(20240502)
+    q_start = quat_from_axis_angle([1, 0, 0], math.pi)                     # suction cup pointing down
+    q_goal = quat_mul(quat_from_axis_angle([0, 0, 1], 0.3), q_start)
+    for n, (rate, dur) in enumerate(TIMING):
+        start = [0.22 + rng.uniform(-0.07, 0.07), -0.22 + rng.uniform(-0.035, 0.035), 0.56 + rng.uniform(-0.01, 0.01)]
+        entry = [0.55 + rng.uniform(-0.01, 0.01), 0.10 + rng.uniform(-0.01, 0.01), 0.50 + rng.uniform(-0.01, 0.01)]
+        goal = [entry[0] + rng.uniform(-0.01, 0.01), entry[1] + rng.uniform(-0.01, 0.01), 0.12 + rng.uniform(-0.005, 0.005)]
+        rows = demonstration(rng, start, entry, goal, [0.8, 0.5, 0.1], rng.uniform(0.12, 0.18), q_start, q_goal,
+                             rate, dur)
+        write_csv(os.path.join(out_dir, "demo_%d.csv" % (n + 1)), rows, HEADERS[n],
+                  "use case B (suction cup): vertical entry into a tall bin, demonstration %d" % (n + 1))
+
+
+def main():
+    config = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config")
+    for name, fn in (("gripper", make_gripper), ("bin", make_bin)):
+        d = os.path.join(config, "demos", name)
+        os.makedirs(d, exist_ok=True)
+        fn(d)
+
+
+if __name__ == "__main__":
+    main()
