@@ -145,7 +145,7 @@ traj::LearnedModel learnModel(const std::vector<Demonstration>& demos, const Lea
   Eigen::VectorXd lam(N);
   for (int j = 0; j < N; ++j) lam(j) = std::max(0.0, lam_asc(N - 1 - j));
   const double trace = std::max(G.trace(), 0.0);
-  if (!(trace > 0.0)) {
+  if (!(trace > 1e-24 * b.squaredNorm())) {  // identical up to round-off
     throw LearnError("", 0, "the " + std::to_string(N) + " demonstrations are identical after resampling (" +
                                 joinFiles(demos) + "): no variation to learn");
   }
