@@ -49,6 +49,7 @@ int runLearn(const LearnCliOptions& o) {
     std::cout << "\n  eigenvalues (m^2):";
     for (Eigen::Index j = 0; j < m.eigenvalues.size(); ++j) std::cout << " " << m.eigenvalues(j);
     std::cout << "\n  sigma2 = " << m.sigma2 << " m^2 (rms " << std::sqrt(m.sigma2) * 1e3 << " mm per coordinate)"
+              << (m.latentCount() == m.source_count - 1 ? "; M = N - 1 keeps every direction of variation" : "")
               << "\n  d_aux = [" << m.d_aux.x() << ", " << m.d_aux.y() << ", " << m.d_aux.z() << "]"
               << "\n  wrote " << o.output << "\n";
     return kExitOk;
