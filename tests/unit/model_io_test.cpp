@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "../support/trajectory_models.hpp"
 #include "ramo/config/model_loader.hpp"
 #include "ramo/core/dims.hpp"
+#include "ramo/core/trajectory/position_profile.hpp"
 #include "ramo/learn/ppca.hpp"
 
 namespace ramo::config {
@@ -112,6 +114,35 @@ TEST(ModelIo, BadFilesNameTheLine) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/model.yaml: cannot open model file");
+  }
+}
+
+TEST(ModelIo, ShippedModelDerivativesMatchFiniteDifferences) {
+  for (const char* set : {"gripper", "bin"}) {
+    traj::MotionModel<100, 4> mm;
+    loadMotionModel(std::string(RAMO_SOURCE_DIR) + "/config/models/" + set + ".yaml", mm);
+    const auto def = traj::LocalDeformation<5>::evenlySpaced();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> us(0.001, 0.999), uc(-1.0, 1.0);
+    for (int i = 0; i < 100; ++i) {
+      Eigen::Matrix<double, 14, 1> chi;
+      for (int j = 0; j < 14; ++j) chi(j) = j < 4 ? uc(rng) : 0.03 * uc(rng);
+      const double s = us(rng), h = 1e-6;
+      traj::PositionPoint<4, 5> p, a, b;
+      traj::evaluatePosition(mm, def, s, chi, p);
+      ASSERT_TRUE(p.p.allFinite());
+      traj::evaluatePosition(mm, def, s + h, chi, a);
+      traj::evaluatePosition(mm, def, s - h, chi, b);
+      EXPECT_LT(((a.p - b.p) / (2 * h) - p.dp_ds).norm(), 1e-5 * (1.0 + p.dp_ds.norm())) << set << " s=" << s;
+      for (int j = 0; j < 14; ++j) {
+        auto c1 = chi, c2 = chi;
+        c1(j) += h;
+        c2(j) -= h;
+        traj::evaluatePosition(mm, def, s, c1, a);
+        traj::evaluatePosition(mm, def, s, c2, b);
+        EXPECT_LT(((a.p - b.p) / (2 * h) - p.dp_dchi.col(j)).norm(), 1e-6 * (1.0 + p.dp_dchi.col(j).norm())) << set;
+      }
+    }
   }
 }
 
