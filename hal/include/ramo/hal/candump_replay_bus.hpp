@@ -1,0 +1,79 @@
+#pragma once
+/// CandumpReplayBus: a CanBus that plays a `candump -l` log back against the cycle clock.
+/// The log is parsed once, at construction (the only allocation); receive() then hands
+/// out the frames whose timestamp is due: (record time - first record time) <= the time
+/// given to advanceTo(). Malformed lines are counted and kept with their line number.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ramo/hal/can_bus.hpp"
+#include "ramo/hal/candump.hpp"
+
+namespace ramo::hal {
+
+struct CandumpReplayOptions {
+  /// Play only the lines of this interface ("" = every interface).
+  std::string interface;
+  /// Play only received lines: drop lines with a " T" suffix (lines without a suffix play).
+  bool skip_tx_lines = false;
+  /// Return error frames from receive() as well (they always update state()/counters()).
+  bool deliver_error_frames = false;
+};
+
+/// A malformed line: 1-based line number and why.
+struct CandumpIssue {
+  std::size_t line = 0;
+  CandumpParseResult result = CandumpParseResult::kOk;
+};
+
+class CandumpReplayBus final : public CanBus {
+ public:
+  /// Parses `log_text` (the whole file).
+  explicit CandumpReplayBus(std::string_view log_text, CandumpReplayOptions options = {});
+  /// Reads and parses a file; nullptr with `error` set when it cannot be read.
+  [[nodiscard]] static std::unique_ptr<CandumpReplayBus> open(const std::string& path,
+                                                              CandumpReplayOptions options, std::string& error);
+
+  /// A log cannot carry frames: accepted (kOk) and counted, or kInvalidFrame.
+  [[nodiscard]] SendResult send(const CanFrame& frame) override;
+  /// The next frame due on the cycle clock, or kEmpty.
+  [[nodiscard]] ReceiveResult receive(CanFrame& frame) override;
+  [[nodiscard]] BusState state() const override { return state_; }
+  [[nodiscard]] const BusCounters& counters() const override { return counters_; }
+  [[nodiscard]] std::string_view name() const override { return name_; }
+  /// Cycle clock, µs since the first record of the log.
+  void advanceTo(std::int64_t time_us) override { now_us_ = time_us; }
+
+  /// Records selected for playback (after the interface / direction filters).
+  [[nodiscard]] std::size_t size() const { return records_.size(); }
+  /// Records not yet delivered.
+  [[nodiscard]] std::size_t remaining() const { return records_.size() - next_; }
+  [[nodiscard]] bool finished() const { return next_ == records_.size(); }
+  /// Time of the last record, µs since the first (0 for an empty log).
+  [[nodiscard]] std::int64_t durationUs() const;
+  /// Record that the last successful receive() returned (its interface and timestamp).
+  [[nodiscard]] const CandumpRecord* lastRecord() const { return last_; }
+  /// Malformed lines (blank lines are skipped silently).
+  [[nodiscard]] std::size_t malformedLines() const { return issues_.size(); }
+  [[nodiscard]] const std::vector<CandumpIssue>& issues() const { return issues_; }
+  /// Lines read (including blank and malformed ones).
+  [[nodiscard]] std::size_t linesRead() const { return lines_; }
+
+ private:
+  std::vector<CandumpRecord> records_;
+  std::vector<CandumpIssue> issues_;
+  std::size_t next_ = 0;
+  std::size_t lines_ = 0;
+  std::int64_t first_us_ = 0;
+  std::int64_t now_us_ = 0;
+  const CandumpRecord* last_ = nullptr;
+  bool deliver_errors_ = false;
+  std::string name_;
+  BusState state_ = BusState::kErrorActive;
+  BusCounters counters_;
+};
+
+}  // namespace ramo::hal

@@ -1,0 +1,77 @@
+#include "ramo/hal/candump_replay_bus.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "ramo/hal/error_frame.hpp"
+
+namespace ramo::hal {
+
+CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions options)
+    : deliver_errors_(options.deliver_error_frames), name_(options.interface) {
+  std::size_t pos = 0;
+  CandumpRecord rec;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++lines_;
+    const CandumpParseResult r = parseCandumpLine(line, rec);
+    if (r == CandumpParseResult::kBlank) continue;
+    if (r != CandumpParseResult::kOk) {
+      issues_.push_back({lines_, r});
+      continue;
+    }
+    if (!options.interface.empty() && rec.ifaceName() != options.interface) continue;
+    if (options.skip_tx_lines && rec.direction == 'T') continue;
+    records_.push_back(rec);
+  }
+  if (!records_.empty()) {
+    first_us_ = records_.front().time_us;
+    if (name_.empty()) name_ = std::string(records_.front().ifaceName());
+  }
+}
+
+std::unique_ptr<CandumpReplayBus> CandumpReplayBus::open(const std::string& path, CandumpReplayOptions options,
+                                                         std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot read candump log " + path;
+    return nullptr;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return std::make_unique<CandumpReplayBus>(ss.str(), std::move(options));
+}
+
+SendResult CandumpReplayBus::send(const CanFrame& frame) {
+  if (!isValid(frame)) {
+    ++counters_.tx_rejected;
+    return SendResult::kInvalidFrame;
+  }
+  ++counters_.tx_frames;
+  return SendResult::kOk;
+}
+
+ReceiveResult CandumpReplayBus::receive(CanFrame& frame) {
+  while (next_ < records_.size() && records_[next_].time_us - first_us_ <= now_us_) {
+    const CandumpRecord& r = records_[next_++];
+    if (r.frame.error()) {
+      applyErrorFrame(r.frame, state_, counters_);
+      if (!deliver_errors_) continue;
+    } else {
+      ++counters_.rx_frames;
+    }
+    frame = r.frame;
+    last_ = &r;
+    return ReceiveResult::kOk;
+  }
+  return ReceiveResult::kEmpty;
+}
+
+std::int64_t CandumpReplayBus::durationUs() const {
+  return records_.empty() ? 0 : records_.back().time_us - first_us_;
+}
+
+}  // namespace ramo::hal
