@@ -114,7 +114,9 @@ CandumpParseResult parseCandumpLine(std::string_view line, CandumpRecord& out) {
     ++i;
   }
   if (digits == 0 && i < n && line[i] != '#') return CandumpParseResult::kBadId;
-  if (i >= n || line[i] != '#') return digits == 0 ? CandumpParseResult::kBadId : CandumpParseResult::kBadSeparator;
+  if (i >= n || line[i] != '#') {
+    return digits == 3 || digits == 8 ? CandumpParseResult::kBadSeparator : CandumpParseResult::kBadId;
+  }
   if (digits == 3) {
     if (id > kStandardIdMask) return CandumpParseResult::kBadId;
     f.id = id;

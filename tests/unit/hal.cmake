@@ -1,0 +1,2 @@
+# HAL unit tests (issue 8). The tools-dependent ones (bus.yaml, the ramo CLI) need RAMO_BUILD_TOOLS.
+ramo_add_test(test_hal_transport SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_transport_test.cpp LIBS ramo::hal LABELS unit)
