@@ -248,7 +248,8 @@ void Cia402Drive::start() {
   status_.unexpected = ux;
   sdo_step_ = 0;
   sdo_pending_ = sdo_done_ = false;
-  booted_ = operational_seen_ = was_enabled_ = false;
+  booted_ = reset_sent_ = operational_seen_ = was_enabled_ = false;
+  fault_reset_grace_ = 0;
   heartbeat_armed_ = enable_timing_ = false;
   fault_reset_step_ = 0;
   if (config_.reset_on_start) {
@@ -275,7 +276,10 @@ void Cia402Drive::faultReset() {
   status_.faults = 0;
   status_.last_sdo_abort = 0;
   enable_timing_ = false;
-  if (status_.state == DriveState::kFault || status_.state == DriveState::kFaultReactionActive) fault_reset_step_ = 2;
+  if (status_.state == DriveState::kFault || status_.state == DriveState::kFaultReactionActive) {
+    fault_reset_step_ = 2;
+    fault_reset_grace_ = 3;
+  }
 }
 
 void Cia402Drive::onTpdo1(const Tpdo1& p) {
@@ -291,7 +295,12 @@ void Cia402Drive::onTpdo1(const Tpdo1& p) {
   operational_seen_ = true;  // TPDOs flow only in NMT operational
   const bool enabled = status_.state == DriveState::kOperationEnabled;
   if (enabled && status_.following_error) raise(drive_fault::kFollowingError);
-  if (status_.state == DriveState::kFault || status_.state == DriveState::kFaultReactionActive) {
+  const bool faulted = status_.state == DriveState::kFault || status_.state == DriveState::kFaultReactionActive;
+  if (!faulted) {
+    fault_reset_grace_ = 0;
+  } else if (fault_reset_grace_ > 0) {
+    --fault_reset_grace_;  // the reset edge is on its way
+  } else {
     raise(drive_fault::kDriveFault);
   }
   if (was_enabled_ && !enabled && want_enable_ && !quick_stop_) raise(drive_fault::kLeftOperation);
@@ -349,7 +358,7 @@ FrameResult Cia402Drive::onFrame(const CanFrame& f) {
       last_heartbeat_ = cycle_;
       if (s == canopen::NmtState::kBootUp) {
         if (status_.phase == DrivePhase::kBooting) {
-          booted_ = true;
+          booted_ = booted_ || reset_sent_;  // a boot-up from before our reset says nothing
         } else if (status_.phase != DrivePhase::kIdle && status_.phase != DrivePhase::kFailed) {
           raise(drive_fault::kUnexpectedBoot);
         }
@@ -467,6 +476,7 @@ void Cia402Drive::encode(double target_rad, TxBatch& out) {
   const std::uint8_t node = config_.node_id;
   if (nmt_send_) {
     nmt_send_ = false;
+    if (status_.phase == DrivePhase::kBooting) reset_sent_ = true;
     out.push(canopen::encodeNmt(nmt_cmd_, node));
   }
   if (status_.phase == DrivePhase::kConfiguring && sdo_send_ && sdo_step_ < sdo_count_) {

@@ -238,7 +238,10 @@ class Cia402Drive {
   /// Requests Operation enabled (the enable sequence runs once the node is operational).
   void enable() { want_enable_ = true; quick_stop_ = false; }
   /// Requests Switch on disabled (controlword 0x06 then 0x00 steps down the states).
-  void disable() { want_enable_ = false; }
+  void disable() {
+    want_enable_ = false;
+    quick_stop_ = false;
+  }
   /// Quick stop (controlword 0x02) until enable() or disable().
   void quickStop() { quick_stop_ = true; }
   /// Fault reset: clears the latched faults and, when the drive is in Fault, sends the
@@ -282,7 +285,9 @@ class Cia402Drive {
   bool want_enable_ = false;
   bool quick_stop_ = false;
   int fault_reset_step_ = 0;    ///< 2: send 0x00, 1: send 0x80, 0: none
-  bool booted_ = false;         ///< boot-up seen in kBooting
+  bool booted_ = false;         ///< boot-up seen in kBooting after our reset
+  bool reset_sent_ = false;     ///< the NMT reset of kBooting went out
+  int fault_reset_grace_ = 0;   ///< TPDOs during which Fault is the reset in progress, not a new fault
   bool operational_seen_ = false;
   bool was_enabled_ = false;
   std::uint64_t cycle_ = 0;
