@@ -1,7 +1,7 @@
 # UR10e-class arm: 6 CiA 402 CSP drives on 3 classical CAN buses at 1 Mbit/s, 1 kHz,
 # plus a skin bus (docs/bus-format.md). Two drives per bus: RPDO1 + TPDO1 (6 B each),
-# SYNC and heartbeats give 52.2 % worst-case load; adding TPDO2 velocity would give
-# 71.2 %, above the 70 % limit, so velocity is not mapped (the controller differentiates).
+# SYNC and 20 ms heartbeats give 52.15 % worst-case load; adding TPDO2 velocity would give
+# 71.15 %, above the 70 % limit, so velocity is not mapped (the controller differentiates).
 cycle_period_ms: 1.0
 max_load_percent: 70
 

@@ -71,11 +71,11 @@ std::uint32_t msToCycles(double ms, double cycle_s) {
   return static_cast<std::uint32_t>(std::ceil(ms * 1e-3 / cycle_s - 1e-9));
 }
 
-// Looks a drive key up in the drive, then in drive_defaults.
-YAML::Node lookup(const YAML::Node& drive, const YAML::Node& defaults, const char* key) {
+// Looks a drive key up in the drive, then in drive_defaults; an undefined node when absent.
+std::optional<YAML::Node> lookup(const YAML::Node& drive, const YAML::Node& defaults, const char* key) {
   if (drive[key]) return drive[key];
   if (defaults && defaults.IsMap() && defaults[key]) return defaults[key];
-  return YAML::Node();
+  return std::nullopt;
 }
 
 constexpr std::initializer_list<const char*> kDriveKeys = {
@@ -92,51 +92,51 @@ DriveEntry readDrive(const Reader& r, const YAML::Node& n, const YAML::Node& def
   if (!n["node_id"]) r.fail(n, "drive " + e.joint + " without 'node_id'");
   hal::DriveConfig& d = e.drive;
   d.node_id = static_cast<std::uint8_t>(r.integer(n["node_id"], "node_id", 1, 127));
-  const YAML::Node cpr = lookup(n, defaults, "counts_per_rad");
-  const YAML::Node cprev = lookup(n, defaults, "counts_per_rev");
+  const auto cpr = lookup(n, defaults, "counts_per_rad");
+  const auto cprev = lookup(n, defaults, "counts_per_rev");
   if (n["counts_per_rad"] && n["counts_per_rev"]) r.fail(n, "drive " + e.joint + ": give counts_per_rad or counts_per_rev, not both");
   if (n["counts_per_rad"] || (!n["counts_per_rev"] && cpr)) {
-    d.scale.counts_per_rad = r.number(cpr, "counts_per_rad");
+    d.scale.counts_per_rad = r.number(*cpr, "counts_per_rad");
   } else if (cprev) {
-    d.scale.counts_per_rad = r.number(cprev, "counts_per_rev") / (2.0 * std::numbers::pi);
+    d.scale.counts_per_rad = r.number(*cprev, "counts_per_rev") / (2.0 * std::numbers::pi);
   } else {
     r.fail(n, "drive " + e.joint + " needs counts_per_rad or counts_per_rev (here or in drive_defaults)");
   }
   if (!(d.scale.counts_per_rad > 0.0)) r.fail(n, "drive " + e.joint + ": counts per radian must be > 0");
-  if (const YAML::Node v = lookup(n, defaults, "direction")) {
-    const long dir = r.integer(v, "direction", -1, 1);
-    if (dir == 0) r.fail(v, "direction must be 1 or -1");
+  if (const auto v = lookup(n, defaults, "direction")) {
+    const long dir = r.integer(*v, "direction", -1, 1);
+    if (dir == 0) r.fail(*v, "direction must be 1 or -1");
     d.scale.direction = static_cast<int>(dir);
   }
-  if (const YAML::Node v = lookup(n, defaults, "offset_rad")) d.scale.offset_rad = r.number(v, "offset_rad");
+  if (const auto v = lookup(n, defaults, "offset_rad")) d.scale.offset_rad = r.number(*v, "offset_rad");
   d.cycle_period_us = static_cast<std::uint32_t>(std::lround(cycle_s * 1e6));
-  if (const YAML::Node v = lookup(n, defaults, "heartbeat_ms")) {
-    d.heartbeat_producer_ms = static_cast<std::uint16_t>(r.integer(v, "heartbeat_ms", 0, 65535));
+  if (const auto v = lookup(n, defaults, "heartbeat_ms")) {
+    d.heartbeat_producer_ms = static_cast<std::uint16_t>(r.integer(*v, "heartbeat_ms", 0, 65535));
   }
   double hb_timeout_ms = 2.5 * d.heartbeat_producer_ms;
-  if (const YAML::Node v = lookup(n, defaults, "heartbeat_timeout_ms")) {
-    hb_timeout_ms = r.number(v, "heartbeat_timeout_ms");
+  if (const auto v = lookup(n, defaults, "heartbeat_timeout_ms")) {
+    hb_timeout_ms = r.number(*v, "heartbeat_timeout_ms");
     if (d.heartbeat_producer_ms > 0 && hb_timeout_ms <= d.heartbeat_producer_ms) {
-      r.fail(v, "heartbeat_timeout_ms (" + std::to_string(hb_timeout_ms) + ") must exceed heartbeat_ms (" +
+      r.fail(*v, "heartbeat_timeout_ms (" + std::to_string(hb_timeout_ms) + ") must exceed heartbeat_ms (" +
                     std::to_string(d.heartbeat_producer_ms) + ")");
     }
   }
   d.heartbeat_timeout_cycles = d.heartbeat_producer_ms == 0 ? 0 : msToCycles(hb_timeout_ms, cycle_s);
   const auto ms = [&](const char* key, std::uint32_t& cycles) {
-    if (const YAML::Node v = lookup(n, defaults, key)) {
-      const double x = r.number(v, key);
-      if (x <= 0.0) r.fail(v, std::string(key) + " must be > 0");
+    if (const auto v = lookup(n, defaults, key)) {
+      const double x = r.number(*v, key);
+      if (x <= 0.0) r.fail(*v, std::string(key) + " must be > 0");
       cycles = msToCycles(x, cycle_s);
     }
   };
   ms("sdo_timeout_ms", d.sdo_timeout_cycles);
   ms("boot_timeout_ms", d.boot_timeout_cycles);
   ms("enable_timeout_ms", d.enable_timeout_cycles);
-  if (const YAML::Node v = lookup(n, defaults, "pdo_timeout_cycles")) {
-    d.pdo_timeout_cycles = static_cast<std::uint32_t>(r.integer(v, "pdo_timeout_cycles", 0, 1000000));
+  if (const auto v = lookup(n, defaults, "pdo_timeout_cycles")) {
+    d.pdo_timeout_cycles = static_cast<std::uint32_t>(r.integer(*v, "pdo_timeout_cycles", 0, 1000000));
   }
-  if (const YAML::Node v = lookup(n, defaults, "tpdo_velocity")) d.tpdo_velocity = r.boolean(v, "tpdo_velocity");
-  if (const YAML::Node v = lookup(n, defaults, "reset_on_start")) d.reset_on_start = r.boolean(v, "reset_on_start");
+  if (const auto v = lookup(n, defaults, "tpdo_velocity")) d.tpdo_velocity = r.boolean(*v, "tpdo_velocity");
+  if (const auto v = lookup(n, defaults, "reset_on_start")) d.reset_on_start = r.boolean(*v, "reset_on_start");
   return e;
 }
 
