@@ -31,6 +31,7 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
     first_us_ = records_.front().time_us;
     if (name_.empty()) name_ = std::string(records_.front().ifaceName());
   }
+  if (name_.empty()) name_ = "replay";
 }
 
 std::unique_ptr<CandumpReplayBus> CandumpReplayBus::open(const std::string& path, CandumpReplayOptions options,
@@ -46,7 +47,7 @@ std::unique_ptr<CandumpReplayBus> CandumpReplayBus::open(const std::string& path
 }
 
 SendResult CandumpReplayBus::send(const CanFrame& frame) {
-  if (!isValid(frame)) {
+  if (!isValid(frame) || frame.error()) {
     ++counters_.tx_rejected;
     return SendResult::kInvalidFrame;
   }

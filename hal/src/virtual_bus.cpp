@@ -12,7 +12,7 @@ SendResult VirtualBus::send(const CanFrame& frame) {
     ++counters_.tx_rejected;
     return SendResult::kBusOff;
   }
-  if (!isValid(frame)) {
+  if (!isValid(frame) || frame.error()) {  // error frames are the controller's, not sendable
     ++counters_.tx_rejected;
     return SendResult::kInvalidFrame;
   }

@@ -37,7 +37,7 @@ class CandumpReplayBus final : public CanBus {
   [[nodiscard]] static std::unique_ptr<CandumpReplayBus> open(const std::string& path,
                                                               CandumpReplayOptions options, std::string& error);
 
-  /// A log cannot carry frames: accepted (kOk) and counted, or kInvalidFrame.
+  /// A log cannot carry frames: accepted (kOk) and counted, or kInvalidFrame (invalid or error frame).
   [[nodiscard]] SendResult send(const CanFrame& frame) override;
   /// The next frame due on the cycle clock, or kEmpty.
   [[nodiscard]] ReceiveResult receive(CanFrame& frame) override;

@@ -35,7 +35,7 @@ class VirtualMedium;
 class VirtualBus final : public CanBus {
  public:
   /// kBusOff while bus-off is forced, kQueueFull never (the medium has no queue limit on
-  /// send), kInvalidFrame for frames failing isValid().
+  /// send), kInvalidFrame for frames failing isValid() and for error frames.
   [[nodiscard]] SendResult send(const CanFrame& frame) override;
   [[nodiscard]] ReceiveResult receive(CanFrame& frame) override;
   [[nodiscard]] BusState state() const override { return state_; }
