@@ -343,4 +343,33 @@ const char* sdoAbortText(std::uint32_t code) {
   }
 }
 
+const char* objectName(std::uint16_t index) {
+  switch (index) {
+    case 0x1000: return "device type";
+    case 0x1001: return "error register";
+    case 0x1017: return "producer heartbeat time";
+    case 0x1018: return "identity";
+    case 0x1400: return "RPDO1 communication";
+    case 0x1401: return "RPDO2 communication";
+    case 0x1600: return "RPDO1 mapping";
+    case 0x1601: return "RPDO2 mapping";
+    case 0x1800: return "TPDO1 communication";
+    case 0x1801: return "TPDO2 communication";
+    case 0x1802: return "TPDO3 communication";
+    case 0x1803: return "TPDO4 communication";
+    case 0x1A00: return "TPDO1 mapping";
+    case 0x1A01: return "TPDO2 mapping";
+    case 0x603F: return "error code";
+    case 0x6040: return "controlword";
+    case 0x6041: return "statusword";
+    case 0x6060: return "modes of operation";
+    case 0x6061: return "modes of operation display";
+    case 0x6064: return "position actual value";
+    case 0x606C: return "velocity actual value";
+    case 0x607A: return "target position";
+    case 0x60C2: return "interpolation time period";
+    default: return "";
+  }
+}
+
 }  // namespace ramo::hal::canopen

@@ -132,5 +132,7 @@ struct SdoMessage {
 [[nodiscard]] DecodeResult decodeSdo(const CanFrame& f, std::uint8_t node, SdoMessage& m);
 /// Text of an SDO abort code (CiA 301 table), "unknown abort code" otherwise.
 [[nodiscard]] const char* sdoAbortText(std::uint32_t code);
+/// Name of a CiA 301 / 402 object ramo uses ("modes of operation", ...), "" otherwise.
+[[nodiscard]] const char* objectName(std::uint16_t index);
 
 }  // namespace ramo::hal::canopen
