@@ -97,7 +97,10 @@ CandumpParseResult parseCandumpLine(std::string_view line, CandumpRecord& out) {
   if (i >= n || !isSpace(line[i])) return CandumpParseResult::kBadInterface;
   while (i < n && isSpace(line[i])) ++i;
   const std::size_t if_start = i;
-  while (i < n && !isSpace(line[i])) ++i;
+  while (i < n && !isSpace(line[i])) {
+    if (line[i] < '!' || line[i] > '~') return CandumpParseResult::kBadInterface;  // printable ASCII only
+    ++i;
+  }
   const std::size_t if_len = i - if_start;
   if (if_len == 0 || if_len > kIfaceNameMax || i >= n) return CandumpParseResult::kBadInterface;
   out.setIface(line.substr(if_start, if_len));

@@ -21,7 +21,8 @@ std::uint8_t skinCrc8(const std::uint8_t* bytes, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     crc = static_cast<std::uint8_t>(crc ^ bytes[i]);
     for (int b = 0; b < 8; ++b) {
-      crc = (crc & 0x80u) != 0 ? static_cast<std::uint8_t>((crc << 1) ^ 0x1Du) : static_cast<std::uint8_t>(crc << 1);
+      const unsigned c = crc;
+      crc = static_cast<std::uint8_t>((c & 0x80u) != 0 ? ((c << 1) ^ 0x1Du) : (c << 1));
     }
   }
   return static_cast<std::uint8_t>(crc ^ 0xFFu);

@@ -95,7 +95,7 @@ TEST(Candump, ParsesEveryLineKind) {
 
 TEST(Candump, RejectsMalformedLines) {
   struct Case {
-    const char* line;
+    std::string_view line;
     CandumpParseResult want;
   };
   const Case cases[] = {
@@ -106,6 +106,7 @@ TEST(Candump, RejectsMalformedLines) {
       {"(1.000001)can0 123#00", CandumpParseResult::kBadInterface},
       {"(1.000001) can0", CandumpParseResult::kBadInterface},
       {"(1.000001) averyveryverylongname 123#00", CandumpParseResult::kBadInterface},
+      {std::string_view("(1.000001) ca\0n0 123#00", 23), CandumpParseResult::kBadInterface},
       {"(1.000001) can0 12#00", CandumpParseResult::kBadId},
       {"(1.000001) can0 1234#00", CandumpParseResult::kBadId},
       {"(1.000001) can0 123456789#00", CandumpParseResult::kBadId},
@@ -437,6 +438,55 @@ TEST(RecordingBus, PythonCanReadsTheOutput) {
                           "assert m[2].is_extended_id and m[3].is_remote_frame and m[4].is_rx and not m[0].is_rx\" " + log;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::remove(log.c_str());
+}
+
+}  // namespace
+}  // namespace ramo::hal
+
+namespace ramo::hal {
+namespace {
+
+TEST(SocketCan, ClosedBusReportsClosed) {
+  SocketCanBus b;
+  CanFrame f = makeFrame(0x1, {});
+  EXPECT_FALSE(b.isOpen());
+  EXPECT_EQ(b.send(f), SendResult::kClosed);
+  EXPECT_EQ(b.receive(f), ReceiveResult::kClosed);
+  EXPECT_EQ(b.counters().tx_rejected, 1u);
+}
+
+TEST(SocketCan, OpenReportsWhyItCannot) {
+  std::string reason;
+  SocketCanBus b;
+  if (!SocketCanBus::available(reason)) {
+    // This is the path on a kernel without AF_CAN: open fails cleanly with the errno.
+    EXPECT_EQ(b.open("vcan0"), SocketCanOpenResult::kNoAfCan);
+    EXPECT_NE(b.errnoValue(), 0);
+    EXPECT_FALSE(b.isOpen());
+    GTEST_SKIP() << reason;
+  }
+  EXPECT_EQ(b.open("ramo_no_such_if"), SocketCanOpenResult::kNoInterface);
+  EXPECT_EQ(b.open(""), SocketCanOpenResult::kNoInterface);
+  EXPECT_EQ(b.open("a_name_longer_than_ifnamsiz"), SocketCanOpenResult::kNoInterface);
+}
+
+TEST(SocketCan, VcanRoundTripWithErrorFramesOn) {
+  std::string reason;
+  if (!SocketCanBus::available(reason)) GTEST_SKIP() << reason;
+  SocketCanBus a, b;
+  if (a.open("vcan0") != SocketCanOpenResult::kOk || b.open("vcan0") != SocketCanOpenResult::kOk) {
+    GTEST_SKIP() << "no vcan0 (ip link add dev vcan0 type vcan && ip link set vcan0 up)";
+  }
+  ASSERT_EQ(a.send(makeFrame(0x181, {1, 2, 3})), SendResult::kOk);
+  CanFrame f;
+  ReceiveResult r = ReceiveResult::kEmpty;
+  for (int i = 0; i < 1000 && r != ReceiveResult::kOk; ++i) r = b.receive(f);
+  ASSERT_EQ(r, ReceiveResult::kOk);
+  EXPECT_EQ(f, makeFrame(0x181, {1, 2, 3}));
+  CanFrame fd = makeFrame(0x100, {});
+  fd.flags = can_flag::kFd;
+  fd.len = 12;
+  EXPECT_EQ(a.send(fd), SendResult::kInvalidFrame);  // FD not enabled on this socket
 }
 
 }  // namespace
