@@ -3,6 +3,7 @@
 /// and SimulatedCia402Drives on another, stepped one cycle at a time exactly the way the
 /// firmware will (drain -> update -> encode -> send), optionally recorded to a candump log.
 
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
