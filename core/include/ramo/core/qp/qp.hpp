@@ -1,0 +1,175 @@
+#pragma once
+/// Dense, statically sized convex QP and its dual active-set (Goldfarb–Idnani) solver.
+///
+/// The solver under the controller: the eTaSL problem (11) of the paper, built by
+/// `QpBuilder` (qp_builder.hpp). Every array has a compile-time capacity (NMax variables,
+/// MMax general rows); the run-time sizes n <= NMax, m <= MMax. `QpSolver::solve` never
+/// allocates, throws or blocks. See docs/qp.md for the algorithm and the measured figures.
+///
+/// Explicitly instantiated capacities (core/src/qp/qp_solver.cpp): <8, 16>, <40, 64>,
+/// <64, 128>. Another capacity: include "ramo/core/qp/qp_solver_impl.hpp" in one .cpp and
+/// instantiate `template class ramo::qp::QpSolver<N, M>;` there.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <limits>
+
+namespace ramo::qp {
+
+/// A bound of +-kInf means "no bound".
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Result of `QpSolver::solve`. Non-negative values leave a usable `x` in the solution.
+enum class [[nodiscard]] QpStatus : int {
+  kOptimal = 0,          ///< KKT point within the tolerances
+  kIterationLimit = 1,   ///< cap reached: x = best iterate seen (least violation); see QpSolution::feasible
+  kInfeasible = -1,      ///< the constraints contradict each other (dual unbounded certificate, or lb > ub)
+  kNotConvex = -2,       ///< H not (numerically) positive definite, or a numerical breakdown
+  kInvalidProblem = -3,  ///< n, m outside the capacity, or non-finite data
+};
+
+/// "optimal", "iteration_limit", "infeasible", "not_convex", "invalid_problem".
+[[nodiscard]] const char* toString(QpStatus s);
+/// True when the status leaves a usable iterate (optimal or iteration limit).
+[[nodiscard]] constexpr bool usable(QpStatus s) { return static_cast<int>(s) >= 0; }
+
+/// The problem, statically sized:
+///
+///     min_x  1/2 x' H x + g' x
+///     s.t.   lb  <=  x  <= ub        (bounds, handled as bounds)
+///            lbA <= A x <= ubA       (general rows, two-sided, kept as one row)
+///
+/// H symmetric positive definite; only its lower triangle is read. Equalities are rows or
+/// bounds with lower == upper; +-kInf means no bound on that side. Only the leading
+/// n x n / m x n blocks are read. Structure hint: when `dense` is in [0, n), H is
+/// block diagonal `blockdiag(H[0:dense, 0:dense], diag(H[dense:n]))` (the controller's
+/// joint/feature block plus diagonal slack weights) and only that block is factorised.
+template <int NMax, int MMax>
+struct QpProblem {
+  static_assert(NMax >= 1 && MMax >= 1);
+  static constexpr int kNMax = NMax;
+  static constexpr int kMMax = MMax;
+  using MatN = Eigen::Matrix<double, NMax, NMax>;
+  using VecN = Eigen::Matrix<double, NMax, 1>;
+  using MatA = Eigen::Matrix<double, MMax, NMax, (NMax > 1 ? Eigen::RowMajor : Eigen::ColMajor)>;
+  using VecM = Eigen::Matrix<double, MMax, 1>;
+
+  int n = 0;       ///< variables, 0 <= n <= NMax
+  int m = 0;       ///< general rows, 0 <= m <= MMax
+  int dense = -1;  ///< structure hint (see above); -1 = H fully dense
+  MatN H;          ///< Hessian (lower triangle read)
+  VecN g;          ///< linear term
+  VecN lb, ub;     ///< variable bounds (+-kInf = none)
+  MatA A;          ///< general rows, row-major
+  VecM lbA, ubA;   ///< row bounds (+-kInf = none; lbA == ubA: equality)
+
+  /// Sets the sizes and clears the used blocks: H = 0, g = 0, A = 0, all bounds +-kInf,
+  /// dense = -1. Run-time sizes beyond the capacity are clamped (check the return value).
+  bool resize(int n_, int m_) {
+    const bool ok = n_ >= 0 && n_ <= NMax && m_ >= 0 && m_ <= MMax;
+    n = n_ < 0 ? 0 : (n_ > NMax ? NMax : n_);
+    m = m_ < 0 ? 0 : (m_ > MMax ? MMax : m_);
+    dense = -1;
+    H.topLeftCorner(n, n).setZero();
+    g.head(n).setZero();
+    lb.head(n).setConstant(-kInf);
+    ub.head(n).setConstant(kInf);
+    A.topLeftCorner(m, n).setZero();
+    lbA.head(m).setConstant(-kInf);
+    ubA.head(m).setConstant(kInf);
+    return ok;
+  }
+};
+
+/// Tolerances and limits of one solve. Defaults suit the controller's scaling (SI units).
+struct QpSettings {
+  int max_iterations = 200;         ///< hard cap on active-set changes per solve (adds + drops)
+  double feasibility_tol = 1e-10;   ///< a constraint is violated when (b - n'x)/|n| > tol (1 + |b|/|n|)
+  double dependence_tol = 1e-10;    ///< new normal linearly dependent when |part outside active span| <= tol |n|_H^-1
+  double multiplier_tol = 1e-13;    ///< dual step components r_j <= tol are treated as zero (degeneracy guard)
+  bool warm_start = true;           ///< try the previous solve's active set first
+};
+
+/// Result of one solve. Multipliers satisfy H x + g = A' y + z, with y_i >= 0 at lbA,
+/// y_i <= 0 at ubA, y_i free on equalities (same for z and the bounds); zero when inactive.
+template <int NMax, int MMax>
+struct QpSolution {
+  Eigen::Matrix<double, NMax, 1> x;  ///< primal solution (or best iterate)
+  Eigen::Matrix<double, NMax, 1> z;  ///< bound multipliers
+  Eigen::Matrix<double, MMax, 1> y;  ///< row multipliers
+  double objective = 0.0;            ///< 1/2 x'Hx + g'x at x
+  int iterations = 0;                ///< active-set changes (adds + drops) in this solve
+  int active = 0;                    ///< size of the final active set
+  int warm_kept = 0;                 ///< constraints of the previous active set re-added and kept
+  bool feasible = false;             ///< x satisfies bounds and rows within feasibility_tol
+  double max_violation = 0.0;        ///< max scaled violation at x (see QpSettings)
+};
+
+/// Goldfarb–Idnani dual active-set solver with all storage inline (a few hundred KB for
+/// <64, 128>: construct it once at start-up, not on a small stack).
+///
+/// solve(): Cholesky H = L L' once (only the dense block when `dense` is set),
+/// J = L^-T, then adds the most violated constraint each iteration, with a Householder
+/// update of J and a new column of the triangular R when a constraint enters and Givens
+/// rotations when one leaves (never refactorised). Warm start: the previous active set is
+/// re-added first (dependent ones skipped), the equality-constrained point and its
+/// multipliers are computed, constraints with negative multipliers are dropped one by
+/// one, and the ordinary dual iteration continues from that dual-feasible point.
+template <int NMax, int MMax>
+class QpSolver {
+ public:
+  using Problem = QpProblem<NMax, MMax>;
+  using Solution = QpSolution<NMax, MMax>;
+  static constexpr int kNMax = NMax;
+  static constexpr int kMMax = MMax;
+
+  QpSolver() = default;
+
+  /// Solves `p` into `sol`. Uses (and then replaces) the remembered active set when
+  /// settings.warm_start is set. Allocation-free.
+  QpStatus solve(const Problem& p, Solution& sol);
+
+  /// Forget the remembered active set (the next solve is cold).
+  void resetWarmStart() { warm_count_ = 0; }
+  /// Size of the remembered active set.
+  [[nodiscard]] int warmStartSize() const { return warm_count_; }
+
+  QpSettings settings;
+
+ private:
+  using MatN = Eigen::Matrix<double, NMax, NMax>;
+  using VecN = Eigen::Matrix<double, NMax, 1>;
+  using VecM = Eigen::Matrix<double, MMax, 1>;
+  static constexpr int kCMax = NMax + MMax;
+
+  enum : std::int8_t { kInactive = 0, kLower = 1, kUpper = -1, kEquality = 2 };
+
+  bool factor(const Problem& p);
+  void computeNormal(const Problem& p, int c, int sign);  // d_ = J' n_c
+  [[nodiscard]] double slack(const Problem& p, int c, int sign) const;
+  [[nodiscard]] double rhs(const Problem& p, int c, int sign) const;
+  bool addActive(int c, std::int8_t kind);                 // uses d_; false if dependent
+  void dropActive(int pos);
+  void solveActiveSet(const Problem& p);                   // x_, u_ from J, R, active set
+  [[nodiscard]] int mostViolated(const Problem& p, double& viol, int& sign);
+  void finish(const Problem& p, Solution& sol, const VecN& x);
+  void remember();
+
+  MatN L_, J_, R_;
+  VecN x_, d_, z_, r_, u_, w_, best_x_;
+  VecM ax_, row_norm_;
+  Eigen::Matrix<int, NMax, 1> active_;               // constraint ids (bound j -> j, row i -> n + i)
+  Eigen::Matrix<std::int8_t, kCMax, 1> state_;     // kInactive / kLower / kUpper / kEquality
+  Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i
+  Eigen::Matrix<std::int8_t, NMax, 1> warm_sign_;
+  int warm_count_ = 0;
+  int n_ = 0, m_ = 0, q_ = 0;
+  double d_norm_ = 0.0;
+};
+
+extern template class QpSolver<8, 16>;
+extern template class QpSolver<40, 64>;
+extern template class QpSolver<64, 128>;
+
+}  // namespace ramo::qp

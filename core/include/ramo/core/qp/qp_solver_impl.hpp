@@ -1,0 +1,447 @@
+#pragma once
+// Definitions of QpSolver<NMax, MMax>; include in exactly one .cpp per capacity and
+// instantiate there (qp_solver.cpp does <8,16>, <40,64>, <64,128>).
+//
+// Goldfarb & Idnani, "A numerically stable dual method for solving strictly convex
+// quadratic programs", Math. Programming 27 (1983). Notation: constraint c with sign s
+// reads n_c' x >= b_c (s = +1: a' x >= lower; s = -1: -a' x >= -upper); J = L^-T Q,
+// J' N = [R; 0] for the active normals N; primal step z = J2 J2' n_p, dual step
+// r = R^-1 J1' n_p.
+
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+#include <cmath>
+
+#include "ramo/core/qp/qp.hpp"
+
+namespace ramo::qp {
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::factor(const Problem& p) {
+  const int n = n_;
+  const int nd = (p.dense >= 0 && p.dense < n) ? p.dense : n;
+  // Left-looking Cholesky of the dense block (lower triangle of H read).
+  for (int j = 0; j < nd; ++j) {
+    const double hjj = p.H(j, j);
+    const double djj = hjj - L_.row(j).head(j).squaredNorm();
+    if (!(djj > 1e-14 * std::abs(hjj)) || !std::isfinite(djj)) return false;
+    const double ljj = std::sqrt(djj);
+    L_(j, j) = ljj;
+    const int rest = nd - j - 1;
+    if (rest > 0) {
+      auto col = L_.col(j).segment(j + 1, rest);
+      col = p.H.col(j).segment(j + 1, rest);
+      if (j > 0) col.noalias() -= L_.block(j + 1, 0, rest, j) * L_.row(j).head(j).transpose();
+      col /= ljj;
+    }
+  }
+  // J = L^-T: upper triangular; dense block by a triangular solve, diagonal tail directly.
+  J_.topLeftCorner(n, n).setZero();
+  auto Jd = J_.topLeftCorner(nd, nd);
+  Jd.setIdentity();
+  L_.topLeftCorner(nd, nd).transpose().template triangularView<Eigen::Upper>().solveInPlace(Jd);
+  for (int j = nd; j < n; ++j) {
+    const double hjj = p.H(j, j);
+    if (!(hjj > 0.0) || !std::isfinite(hjj)) return false;
+    J_(j, j) = 1.0 / std::sqrt(hjj);
+  }
+  return true;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::computeNormal(const Problem& p, int c, int sign) {
+  const int n = n_;
+  if (c < n) {
+    d_.head(n) = J_.row(c).head(n).transpose();
+  } else {
+    d_.head(n).noalias() = J_.topLeftCorner(n, n).transpose() * p.A.row(c - n).head(n).transpose();
+  }
+  if (sign < 0) d_.head(n) = -d_.head(n);
+}
+
+template <int NMax, int MMax>
+double QpSolver<NMax, MMax>::rhs(const Problem& p, int c, int sign) const {
+  if (c < n_) return sign > 0 ? p.lb[c] : -p.ub[c];
+  return sign > 0 ? p.lbA[c - n_] : -p.ubA[c - n_];
+}
+
+template <int NMax, int MMax>
+double QpSolver<NMax, MMax>::slack(const Problem& p, int c, int sign) const {
+  const double v = c < n_ ? x_[c] : p.A.row(c - n_).head(n_).dot(x_.head(n_));
+  return sign > 0 ? v - rhs(p, c, sign) : -v - rhs(p, c, sign);
+}
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::addActive(int c, std::int8_t kind) {
+  const int n = n_;
+  const int q = q_;
+  const int rest = n - q;
+  if (rest <= 0) return false;
+  const double d2 = d_.segment(q, rest).norm();
+  if (!(d2 > settings.dependence_tol * d_norm_)) return false;
+  double tau = 0.0;
+  double beta = 0.0;
+  if (rest > 1) {
+    d_.segment(q, rest).makeHouseholderInPlace(tau, beta);
+    J_.block(0, q, n, rest).applyHouseholderOnTheRight(d_.segment(q + 1, rest - 1), tau, w_.data());
+  } else {
+    beta = d_[q];
+  }
+  if (beta < 0.0) {
+    J_.col(q).head(n) = -J_.col(q).head(n);
+    beta = -beta;
+  }
+  R_.col(q).head(q) = d_.head(q);
+  R_(q, q) = beta;
+  active_[q] = c;
+  state_[c] = kind;
+  ++q_;
+  return true;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::dropActive(int pos) {
+  const int n = n_;
+  const int q = q_;
+  state_[active_[pos]] = kInactive;
+  for (int k = pos; k < q - 1; ++k) {
+    R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
+    active_[k] = active_[k + 1];
+    u_[k] = u_[k + 1];
+  }
+  // R is now upper Hessenberg from column pos on; Givens rotations restore it and are
+  // applied to the matching columns of J (J' N stays [R; 0]).
+  for (int k = pos; k < q - 1; ++k) {
+    Eigen::JacobiRotation<double> G;
+    double rkk = 0.0;
+    G.makeGivens(R_(k, k), R_(k + 1, k), &rkk);
+    R_(k, k) = rkk;
+    R_(k + 1, k) = 0.0;
+    if (q - 2 - k > 0) R_.block(0, k + 1, q, q - 2 - k).applyOnTheLeft(k, k + 1, G.adjoint());
+    J_.topLeftCorner(n, n).applyOnTheRight(k, k + 1, G);
+  }
+  --q_;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::solveActiveSet(const Problem& p) {
+  // y = J^-1 x: y1 = R^-T b (active constraints hold), y2 = -J2' g (stationarity);
+  // multipliers u = R^-1 (y1 + J1' g).
+  const int n = n_;
+  const int q = q_;
+  w_.head(n).noalias() = J_.topLeftCorner(n, n).transpose() * p.g.head(n);
+  for (int k = 0; k < q; ++k) {
+    const int c = active_[k];
+    const int s = state_[c] == kUpper ? -1 : 1;
+    r_[k] = rhs(p, c, s);
+  }
+  if (q > 0) R_.topLeftCorner(q, q).transpose().template triangularView<Eigen::Lower>().solveInPlace(r_.head(q));
+  z_.head(q) = r_.head(q);
+  z_.segment(q, n - q) = -w_.segment(q, n - q);
+  x_.head(n).noalias() = J_.topLeftCorner(n, n) * z_.head(n);
+  if (q > 0) {
+    u_.head(q) = r_.head(q) + w_.head(q);
+    R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+  }
+}
+
+template <int NMax, int MMax>
+int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign) {
+  const int n = n_;
+  const int m = m_;
+  const double tol = settings.feasibility_tol;
+  int best = -1;
+  double worst = 0.0;  // max scaled violation over all constraints (also inactive ones below tol)
+  double best_v = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const std::int8_t st = state_[j];
+    const double xj = x_[j];
+    double v = 0.0;
+    int s = 0;
+    if (xj < p.lb[j]) {
+      v = p.lb[j] - xj;
+      s = 1;
+    } else if (xj > p.ub[j]) {
+      v = xj - p.ub[j];
+      s = -1;
+    } else {
+      continue;
+    }
+    const double scaled = v / (1.0 + std::abs(s > 0 ? p.lb[j] : p.ub[j]));
+    if (scaled > worst) worst = scaled;
+    if (st != kInactive) continue;
+    if (scaled > tol && v > best_v) {
+      best_v = v;
+      best = j;
+      sign = s;
+    }
+  }
+  if (m > 0) ax_.head(m).noalias() = p.A.topLeftCorner(m, n) * x_.head(n);
+  for (int i = 0; i < m; ++i) {
+    const double rn = row_norm_[i];
+    if (!(rn > 0.0)) continue;
+    const double ai = ax_[i];
+    double v = 0.0;
+    int s = 0;
+    if (ai < p.lbA[i]) {
+      v = (p.lbA[i] - ai) / rn;
+      s = 1;
+    } else if (ai > p.ubA[i]) {
+      v = (ai - p.ubA[i]) / rn;
+      s = -1;
+    } else {
+      continue;
+    }
+    const double scaled = v / (1.0 + std::abs(s > 0 ? p.lbA[i] : p.ubA[i]) / rn);
+    if (scaled > worst) worst = scaled;
+    if (state_[n + i] != kInactive) continue;
+    if (scaled > tol && v > best_v) {
+      best_v = v;
+      best = n + i;
+      sign = s;
+    }
+  }
+  viol = worst;
+  return best;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::finish(const Problem& p, Solution& sol, const VecN& x) {
+  const int n = n_;
+  const int m = m_;
+  sol.x.head(n) = x.head(n);
+  sol.z.head(n).setZero();
+  sol.y.head(m).setZero();
+  for (int k = 0; k < q_; ++k) {
+    const int c = active_[k];
+    const double lam = state_[c] == kUpper ? -u_[k] : u_[k];
+    if (c < n) {
+      sol.z[c] = lam;
+    } else {
+      sol.y[c - n] = lam;
+    }
+  }
+  w_.head(n).noalias() = p.H.topLeftCorner(n, n).template selfadjointView<Eigen::Lower>() * x.head(n);
+  sol.objective = 0.5 * x.head(n).dot(w_.head(n)) + p.g.head(n).dot(x.head(n));
+  sol.active = q_;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::remember() {
+  int k = 0;
+  for (int a = 0; a < q_; ++a) {
+    const int c = active_[a];
+    const std::int8_t st = state_[c];
+    if (st == kEquality) continue;  // equalities are always added anyway
+    warm_id_[k] = c < n_ ? c : NMax + (c - n_);
+    warm_sign_[k] = st;
+    ++k;
+  }
+  warm_count_ = k;
+}
+
+template <int NMax, int MMax>
+QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
+  sol.iterations = 0;
+  sol.active = 0;
+  sol.warm_kept = 0;
+  sol.feasible = false;
+  sol.max_violation = kInf;
+  sol.objective = 0.0;
+  if (p.n < 0 || p.n > NMax || p.m < 0 || p.m > MMax) return QpStatus::kInvalidProblem;
+  n_ = p.n;
+  m_ = p.m;
+  const int n = n_;
+  const int m = m_;
+  sol.x.head(n).setZero();
+  sol.z.head(n).setZero();
+  sol.y.head(m).setZero();
+  q_ = 0;
+  const double tol = settings.feasibility_tol;
+
+  // Data checks (NaN anywhere is invalid; a bound may be +-inf on the proper side only).
+  if (!p.H.topLeftCorner(n, n).allFinite() || !p.g.head(n).allFinite()) return QpStatus::kInvalidProblem;
+  if (m > 0 && !p.A.topLeftCorner(m, n).allFinite()) return QpStatus::kInvalidProblem;
+  bool contradictory = false;
+  for (int j = 0; j < n; ++j) {
+    const double lo = p.lb[j];
+    const double hi = p.ub[j];
+    if (std::isnan(lo) || std::isnan(hi) || lo == kInf || hi == -kInf) return QpStatus::kInvalidProblem;
+    if (lo > hi + tol * (1.0 + std::abs(hi))) contradictory = true;
+    state_[j] = kInactive;
+  }
+  for (int i = 0; i < m; ++i) {
+    const double lo = p.lbA[i];
+    const double hi = p.ubA[i];
+    if (std::isnan(lo) || std::isnan(hi) || lo == kInf || hi == -kInf) return QpStatus::kInvalidProblem;
+    const double rn = p.A.row(i).head(n).norm();
+    row_norm_[i] = rn;
+    if (lo > hi + tol * (rn + std::abs(hi))) contradictory = true;
+    // An all-zero row reads lo <= 0 <= hi.
+    if (!(rn > 0.0) && (lo > tol || hi < -tol)) contradictory = true;
+    state_[n + i] = kInactive;
+  }
+  if (contradictory) return QpStatus::kInfeasible;
+
+  if (!factor(p)) return QpStatus::kNotConvex;
+  int iter = 0;
+
+  // Equalities first (never dropped), then the remembered active set.
+  bool skipped_equality = false;
+  for (int c = 0; c < n + m; ++c) {
+    const bool eq = c < n ? p.lb[c] >= p.ub[c] : (p.lbA[c - n] >= p.ubA[c - n] && row_norm_[c - n] > 0.0);
+    if (!eq) continue;
+    computeNormal(p, c, 1);
+    d_norm_ = d_.head(n).norm();
+    if (!addActive(c, kEquality)) skipped_equality = true;
+  }
+  if (skipped_equality) {
+    // A dependent equality must already hold at the point fixed by the others.
+    solveActiveSet(p);
+    for (int c = 0; c < n + m; ++c) {
+      const bool eq = c < n ? p.lb[c] >= p.ub[c] : (p.lbA[c - n] >= p.ubA[c - n] && row_norm_[c - n] > 0.0);
+      if (!eq || state_[c] != kInactive) continue;
+      const double s = slack(p, c, 1);
+      const double scale = c < n ? 1.0 + std::abs(p.lb[c]) : row_norm_[c - n] + std::abs(p.lbA[c - n]);
+      if (std::abs(s) > 1e3 * tol * scale) return QpStatus::kInfeasible;
+      state_[c] = kEquality;  // redundant: never looked at again
+    }
+  }
+  const int n_eq_active = q_;
+
+  if (settings.warm_start) {
+    for (int k = 0; k < warm_count_; ++k) {
+      const int wid = warm_id_[k];
+      const int c = wid < NMax ? (wid < n ? wid : -1) : (wid - NMax < m ? n + (wid - NMax) : -1);
+      if (c < 0 || state_[c] != kInactive) continue;
+      const int s = warm_sign_[k] == kUpper ? -1 : 1;
+      if (!std::isfinite(rhs(p, c, s))) continue;
+      if (c >= n && !(row_norm_[c - n] > 0.0)) continue;
+      computeNormal(p, c, s);
+      d_norm_ = d_.head(n).norm();
+      (void)addActive(c, s > 0 ? kLower : kUpper);
+    }
+  }
+  solveActiveSet(p);
+  // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0.
+  while (q_ > n_eq_active) {
+    int worst = -1;
+    double umin = 0.0;
+    for (int k = 0; k < q_; ++k) {
+      if (state_[active_[k]] == kEquality) continue;
+      if (u_[k] < umin) {
+        umin = u_[k];
+        worst = k;
+      }
+    }
+    if (worst < 0) break;
+    dropActive(worst);
+    ++iter;
+    solveActiveSet(p);
+  }
+  for (int k = 0; k < q_; ++k) {
+    if (state_[active_[k]] != kEquality) ++sol.warm_kept;
+  }
+
+  double best_viol = kInf;
+  best_x_.head(n) = x_.head(n);
+  QpStatus status = QpStatus::kOptimal;
+  for (;;) {
+    // Step 1: the most violated constraint.
+    double viol = 0.0;
+    int sign = 0;
+    const int cp = mostViolated(p, viol, sign);
+    if (!std::isfinite(viol) || !x_.head(n).allFinite()) {
+      status = QpStatus::kNotConvex;
+      break;
+    }
+    if (viol < best_viol) {
+      best_viol = viol;
+      best_x_.head(n) = x_.head(n);
+    }
+    if (cp < 0) break;  // optimal
+    if (iter >= settings.max_iterations) {
+      status = QpStatus::kIterationLimit;
+      break;
+    }
+    const std::int8_t kind = sign > 0 ? kLower : kUpper;  // every equality is active or redundant
+    double u_plus = 0.0;
+    bool added = false;
+    // Step 2: move towards the constraint, dropping blocking ones, until it holds.
+    while (!added) {
+      if (iter >= settings.max_iterations) {
+        status = QpStatus::kIterationLimit;
+        break;
+      }
+      ++iter;
+      computeNormal(p, cp, sign);
+      const int q = q_;
+      d_norm_ = d_.head(n).norm();
+      const double d2sq = d_.segment(q, n - q).squaredNorm();
+      const bool dependent = !(std::sqrt(d2sq) > settings.dependence_tol * d_norm_);
+      if (!dependent) z_.head(n).noalias() = J_.block(0, q, n, n - q) * d_.segment(q, n - q);
+      if (q > 0) {
+        r_.head(q) = d_.head(q);
+        R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+      }
+      // Partial step: largest dual step keeping inequality multipliers >= 0.
+      double t1 = kInf;
+      int blocking = -1;
+      for (int k = 0; k < q; ++k) {
+        if (state_[active_[k]] == kEquality) continue;
+        if (r_[k] > settings.multiplier_tol) {
+          const double t = u_[k] / r_[k];
+          if (t < t1) {
+            t1 = t;
+            blocking = k;
+          }
+        }
+      }
+      const double s = slack(p, cp, sign);
+      const double t2 = dependent ? kInf : -s / d2sq;
+      const double t = t1 < t2 ? t1 : t2;
+      if (t == kInf) {
+        status = QpStatus::kInfeasible;
+        break;
+      }
+      if (!std::isfinite(t)) {
+        status = QpStatus::kNotConvex;
+        break;
+      }
+      if (q > 0) u_.head(q) -= t * r_.head(q);
+      u_plus += t;
+      if (!dependent) x_.head(n) += t * z_.head(n);
+      if (t2 <= t1) {
+        u_[q] = u_plus;
+        if (!addActive(cp, kind)) {
+          status = QpStatus::kNotConvex;
+          break;
+        }
+        added = true;
+      } else {
+        u_[blocking] = 0.0;
+        dropActive(blocking);
+      }
+    }
+    if (!added) break;
+  }
+
+  sol.iterations = iter;
+  if (status == QpStatus::kOptimal) {
+    finish(p, sol, x_);
+    sol.feasible = true;
+    sol.max_violation = best_viol;
+    remember();
+  } else if (status == QpStatus::kIterationLimit) {
+    finish(p, sol, best_x_);
+    sol.max_violation = best_viol;
+    sol.feasible = best_viol <= tol;
+    remember();
+  } else {
+    sol.x.head(n) = x_.head(n);
+    warm_count_ = 0;
+  }
+  return status;
+}
+
+}  // namespace ramo::qp
