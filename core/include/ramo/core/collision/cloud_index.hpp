@@ -1,0 +1,284 @@
+#pragma once
+/// Point-cloud index for the sphere-to-cloud distances of constraint 7 (eq. 21-22).
+///
+/// `CloudIndex<Capacity>` is an implicit, balanced k-d tree: the points are permuted in
+/// place with std::nth_element (median split on the widest side of the node's cell), the
+/// node ranges follow from index arithmetic, and only the split value and axis of every
+/// internal node are stored (no pointers). Storage for `Capacity` points is allocated once
+/// by the constructor; build() and every query then allocate nothing and never throw.
+///
+/// `CloudIndexExchange<Capacity>` hands indexes from a builder thread to the control
+/// thread without locks (triple buffer): the builder fills the back slot and publishes it
+/// with one atomic exchange (release); the control thread picks up the newest published
+/// slot with one atomic exchange (acquire) at the start of its cycle. Neither side ever
+/// waits, and the control thread never sees a slot that is being built.
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include "ramo/core/collision/hull.hpp"
+#include "ramo/core/collision/proximity.hpp"
+
+namespace ramo::collision {
+
+enum class CloudBuildStatus : int {
+  kOk = 0,
+  kOverCapacity = -1,  ///< more finite points than Capacity: the index is left empty
+};
+
+[[nodiscard]] const char* toString(CloudBuildStatus s);
+
+template <int Capacity>
+class CloudIndex {
+ public:
+  static_assert(Capacity >= 1 && Capacity <= (1 << 26), "capacity out of range");
+  static constexpr int kCapacity = Capacity;
+  static constexpr int kLeafSize = 8;  ///< at most this many points per leaf
+
+  /// Allocates the storage (start-up only).
+  CloudIndex() : points_(std::make_unique<Vec3[]>(static_cast<std::size_t>(Capacity))) {}
+  CloudIndex(const CloudIndex&) = delete;
+  CloudIndex& operator=(const CloudIndex&) = delete;
+
+  /// Copies the finite points among points[0..n) into the index and builds the tree.
+  /// Non-finite points are skipped and counted (skipped()). O(n log n), no allocation.
+  [[nodiscard]] CloudBuildStatus build(const Vec3* points, int n);
+
+  [[nodiscard]] int size() const { return size_; }
+  [[nodiscard]] int skipped() const { return skipped_; }
+  /// Stamp set by the producer (e.g. sensor time or a counter); 0 for a fresh index.
+  [[nodiscard]] std::uint64_t stamp() const { return stamp_; }
+  void setStamp(std::uint64_t s) { stamp_ = s; }
+  /// Axis-aligned bounds of the points (m); meaningless when size() == 0.
+  [[nodiscard]] const Vec3& boundsMin() const { return bmin_; }
+  [[nodiscard]] const Vec3& boundsMax() const { return bmax_; }
+  /// The stored points (in tree order), size() of them.
+  [[nodiscard]] const Vec3* points() const { return points_.get(); }
+
+  /// Nearest stored point to `c` strictly closer than `max_dist` (m). Returns false when
+  /// there is none; otherwise writes the point and its squared distance.
+  [[nodiscard]] bool nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const;
+
+  /// Distance of a sphere to the cloud (eq. 21): the nearest point p with
+  /// ||c - p|| - r < influence (m); d = ||c - p|| - r, dd/dc = (c - p)/||c - p||.
+  /// When c coincides with p (||c - p|| < 1e-12 m) the gradient is +z and `degenerate` is set.
+  [[nodiscard]] bool query(const WorldSphere& s, double influence, Proximity& out) const;
+
+  /// query() for spheres[0..n); returns how many were found.
+  int queryBatch(const WorldSphere* spheres, int n, double influence, Proximity* out) const;
+
+ private:
+  static constexpr int maxDepth() {
+    int d = 0;
+    while ((Capacity + (1 << d) - 1) / (1 << d) > kLeafSize) ++d;
+    return d;
+  }
+  static constexpr int kMaxDepth = maxDepth();
+  static constexpr std::size_t kMaxNodes = (std::size_t{1} << kMaxDepth);  // >= internal nodes + 1
+
+  struct Best {
+    double d2;
+    int index;
+  };
+
+  void buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax);
+  void searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Vec3& off, double rd, Best& best) const;
+
+  std::unique_ptr<Vec3[]> points_;
+  std::array<double, kMaxNodes> split_{};
+  std::array<std::uint8_t, kMaxNodes> axis_{};
+  int size_ = 0;
+  int skipped_ = 0;
+  int depth_ = 0;
+  std::uint64_t stamp_ = 0;
+  Vec3 bmin_ = Vec3::Zero();
+  Vec3 bmax_ = Vec3::Zero();
+};
+
+template <int Capacity>
+CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n) {
+  int m = 0;
+  int skipped = 0;
+  size_ = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3& p = points[i];
+    if (!p.allFinite()) {
+      ++skipped;
+      continue;
+    }
+    if (m == Capacity) {
+      skipped_ = skipped;
+      return CloudBuildStatus::kOverCapacity;
+    }
+    points_[static_cast<std::size_t>(m++)] = p;
+  }
+  skipped_ = skipped;
+  depth_ = 0;
+  while ((m + (1 << depth_) - 1) / (1 << depth_) > kLeafSize) ++depth_;
+  if (m > 0) {
+    bmin_ = points_[0];
+    bmax_ = points_[0];
+    for (int i = 1; i < m; ++i) {
+      bmin_ = bmin_.cwiseMin(points_[static_cast<std::size_t>(i)]);
+      bmax_ = bmax_.cwiseMax(points_[static_cast<std::size_t>(i)]);
+    }
+    buildNode(0, 0, 0, m, bmin_, bmax_);
+  }
+  size_ = m;
+  return CloudBuildStatus::kOk;
+}
+
+template <int Capacity>
+void CloudIndex<Capacity>::buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax) {
+  if (depth == depth_) return;
+  int axis = 0;
+  const Vec3 ext = cmax - cmin;
+  if (ext.y() > ext[axis]) axis = 1;
+  if (ext.z() > ext[axis]) axis = 2;
+  const int mid = lo + (hi - lo) / 2;
+  Vec3* base = points_.get();
+  std::nth_element(base + lo, base + mid, base + hi,
+                   [axis](const Vec3& a, const Vec3& b) { return a[axis] < b[axis]; });
+  const double s = base[mid][axis];
+  split_[node] = s;
+  axis_[node] = static_cast<std::uint8_t>(axis);
+  Vec3 lmax = cmax;
+  lmax[axis] = s;
+  Vec3 rmin = cmin;
+  rmin[axis] = s;
+  buildNode(2 * node + 1, depth + 1, lo, mid, cmin, lmax);
+  buildNode(2 * node + 2, depth + 1, mid, hi, rmin, cmax);
+}
+
+template <int Capacity>
+void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Vec3& off,
+                                      double rd, Best& best) const {
+  if (depth == depth_) {
+    const Vec3* p = points_.get();
+    for (int i = lo; i < hi; ++i) {
+      const Vec3& x = p[static_cast<std::size_t>(i)];
+      const double dx = q.x() - x.x(), dy = q.y() - x.y(), dz = q.z() - x.z();
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < best.d2) {
+        best.d2 = d2;
+        best.index = i;
+      }
+    }
+    return;
+  }
+  const int axis = axis_[node];
+  const int mid = lo + (hi - lo) / 2;
+  const double diff = q[axis] - split_[node];
+  // Arya-Mount incremental distance: rd is the squared distance from q to the node's cell.
+  if (diff < 0.0) {
+    searchNode(2 * node + 1, depth + 1, lo, mid, q, off, rd, best);
+    const double old = off[axis];
+    const double rd2 = rd - old * old + diff * diff;
+    if (rd2 < best.d2) {
+      off[axis] = diff;
+      searchNode(2 * node + 2, depth + 1, mid, hi, q, off, rd2, best);
+      off[axis] = old;
+    }
+  } else {
+    searchNode(2 * node + 2, depth + 1, mid, hi, q, off, rd, best);
+    const double old = off[axis];
+    const double rd2 = rd - old * old + diff * diff;
+    if (rd2 < best.d2) {
+      off[axis] = diff;
+      searchNode(2 * node + 1, depth + 1, lo, mid, q, off, rd2, best);
+      off[axis] = old;
+    }
+  }
+}
+
+template <int Capacity>
+bool CloudIndex<Capacity>::nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const {
+  if (size_ == 0 || !(max_dist > 0.0)) return false;
+  Vec3 off;
+  double rd = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    off[i] = c[i] < bmin_[i] ? c[i] - bmin_[i] : (c[i] > bmax_[i] ? c[i] - bmax_[i] : 0.0);
+    rd += off[i] * off[i];
+  }
+  Best best{max_dist * max_dist, -1};
+  if (!(rd < best.d2)) return false;
+  searchNode(0, 0, 0, size_, c, off, rd, best);
+  if (best.index < 0) return false;
+  point = points_[static_cast<std::size_t>(best.index)];
+  dist2 = best.d2;
+  return true;
+}
+
+template <int Capacity>
+bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximity& out) const {
+  double d2 = 0.0;
+  out.found = nearest(s.centre, s.radius + influence, out.point, d2);
+  if (!out.found) return false;
+  const double n = std::sqrt(d2);
+  out.distance = n - s.radius;
+  out.degenerate = !(n >= 1e-12);
+  out.gradient = out.degenerate ? Vec3::UnitZ() : Vec3((s.centre - out.point) / n);
+  return true;
+}
+
+template <int Capacity>
+int CloudIndex<Capacity>::queryBatch(const WorldSphere* spheres, int n, double influence, Proximity* out) const {
+  int found = 0;
+  for (int i = 0; i < n; ++i) found += query(spheres[i], influence, out[i]) ? 1 : 0;
+  return found;
+}
+
+/// Lock-free single-producer / single-consumer hand-off of CloudIndex slots (triple buffer).
+/// Producer (builder thread): `CloudIndex& back = x.back(); back.build(...); x.publish();`
+/// Consumer (control thread, once per cycle): `const CloudIndex& idx = x.acquire();`
+/// `idx` stays valid and unchanged until the consumer's next acquire(). Exactly one
+/// producer thread and one consumer thread.
+template <int Capacity>
+class CloudIndexExchange {
+ public:
+  using Index = CloudIndex<Capacity>;
+
+  /// Allocates the three slots (start-up only). The consumer starts on an empty index.
+  CloudIndexExchange() {
+    for (auto& s : slots_) s = std::make_unique<Index>();
+  }
+
+  /// Producer: the slot to build into (never read by the consumer until published).
+  [[nodiscard]] Index& back() { return *slots_[back_]; }
+
+  /// Producer: make back() the newest index; the producer gets another free slot.
+  void publish() {
+    const unsigned prev = state_.exchange(static_cast<unsigned>(back_) | kFresh, std::memory_order_acq_rel);
+    back_ = prev & kSlotMask;
+  }
+
+  /// Consumer: the newest published index (or the one held so far when nothing new was
+  /// published). Wait-free: one load and at most one exchange.
+  [[nodiscard]] const Index& acquire() {
+    if ((state_.load(std::memory_order_relaxed) & kFresh) != 0u) {
+      const unsigned prev = state_.exchange(static_cast<unsigned>(front_), std::memory_order_acq_rel);
+      front_ = prev & kSlotMask;
+    }
+    return *slots_[front_];
+  }
+
+  /// Consumer: true when a newer index is waiting for acquire().
+  [[nodiscard]] bool hasNew() const { return (state_.load(std::memory_order_relaxed) & kFresh) != 0u; }
+
+ private:
+  static constexpr unsigned kFresh = 4u;
+  static constexpr unsigned kSlotMask = 3u;
+  std::array<std::unique_ptr<Index>, 3> slots_;
+  std::atomic<unsigned> state_{1u};  // middle slot | kFresh when it holds an unread index
+  std::size_t back_ = 2;             // owned by the producer
+  std::size_t front_ = 0;            // owned by the consumer
+};
+
+/// The deployments' capacity (DimsBase::kCloudCapacity) is instantiated once in core.
+extern template class CloudIndex<131072>;
+
+}  // namespace ramo::collision
