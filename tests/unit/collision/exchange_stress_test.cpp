@@ -19,6 +19,7 @@ int pointsOf(std::uint64_t g) { return 100 + static_cast<int>(g % 37) * 100; }
 TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   CloudIndexExchange<kCap> x;
   std::atomic<bool> stop{false};
+  std::atomic<bool> build_failed{false};
   std::atomic<std::uint64_t> published{0};
   constexpr std::uint64_t kGenerations = 3000;
   std::thread builder([&] {
@@ -28,7 +29,7 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
       for (int i = 0; i < n; ++i)
         pts[static_cast<std::size_t>(i)] = Vec3(static_cast<double>(g), i, -static_cast<double>(g));
       auto& b = x.back();
-      ASSERT_EQ(b.build(pts.data(), n), CloudBuildStatus::kOk);
+      if (b.build(pts.data(), n) != CloudBuildStatus::kOk) build_failed = true;
       b.setStamp(g);
       x.publish();
       published.store(g, std::memory_order_relaxed);
@@ -59,6 +60,7 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   }
   stop = true;
   builder.join();
+  EXPECT_FALSE(build_failed.load());
   EXPECT_TRUE(consistent) << "at generation " << last;
   EXPECT_EQ(last, kGenerations);
   EXPECT_GT(changes, 1);
