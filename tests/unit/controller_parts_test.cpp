@@ -29,13 +29,17 @@ TEST(Trapezoid, ReachesOneWithinLimitsAndStops) {
   EXPECT_EQ(trapezoidVelocity(p, 1.0, v, dt), 0.0);
 }
 
-TEST(Trapezoid, HeldMotionRestartsWithARamp) {
+TEST(Trapezoid, RampsFromThePreviousValueAndKeepsItsDriveWhenHeld) {
   const TrapezoidParams p{0.2, 0.1};
   const double dt = 0.001;
-  // Achieved velocity 0 (held by an obstacle) at mid-path: next desired is one ramp step.
+  // From rest: one ramp step; a negative previous value restarts from zero, not below.
   EXPECT_NEAR(trapezoidVelocity(p, 0.5, 0.0, dt), p.a_max * dt, 1e-15);
-  // Pushed back (negative achieved velocity) also restarts from zero, not below.
   EXPECT_NEAR(trapezoidVelocity(p, 0.5, -0.05, dt), p.a_max * dt, 1e-15);
+  // The profile is a function of s and its own value: while s is held the desired
+  // velocity stays at v_max (the drive to progress is kept).
+  double v = p.v_max;
+  for (int k = 0; k < 1000; ++k) v = trapezoidVelocity(p, 0.3, v, dt);
+  EXPECT_DOUBLE_EQ(v, p.v_max);
 }
 
 TEST(SafeStop, SynchronisedDecelerationWithinLimits) {

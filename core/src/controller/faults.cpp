@@ -14,6 +14,7 @@ const char* toString(Fault f) {
     case Fault::kClearance: return "clearance below threshold";
     case Fault::kJointLimit: return "joint at position limit";
     case Fault::kStalled: return "approach stalled";
+    case Fault::kNotStarted: return "controller not started";
   }
   return "unknown fault";
 }

@@ -21,6 +21,7 @@ struct DimsBase {
   static constexpr int kConvexObstacles = 8;  ///< libccd obstacles, maximum
   static constexpr int kCloudCapacity = 131072;  ///< points in the point-cloud index
   static constexpr int kQpIterationCap = 200;    ///< hard active-set iteration cap per cycle
+  static constexpr int kMaxDistanceRows = 32;    ///< constraint-7 rows per cycle (the nearest are kept)
   static_assert(Joints >= 1 && Latent >= 1 && Bumps >= 1 && ToolDofs >= 0);
 };
 

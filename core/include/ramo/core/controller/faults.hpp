@@ -18,6 +18,7 @@ enum class Fault : std::uint32_t {
   kClearance = 1u << 6,        ///< a hull distance is below d_th (monitor)
   kJointLimit = 1u << 7,       ///< a joint is at or beyond a position limit
   kStalled = 1u << 8,          ///< s has not advanced for the stall timeout (monitor)
+  kNotStarted = 1u << 9,       ///< step() before a successful start(): safe stop command
 };
 
 struct FaultSet {
@@ -28,7 +29,7 @@ struct FaultSet {
   [[nodiscard]] bool any() const { return bits != 0; }
   /// True when the command came from the safe fallback rather than the QP.
   [[nodiscard]] bool fallback() const {
-    return has(Fault::kNonFiniteInput) || has(Fault::kQpInfeasible) || has(Fault::kQpIterationLimit) ||
+    return has(Fault::kNonFiniteInput) || has(Fault::kNotStarted) || has(Fault::kObjectUnknown) || has(Fault::kQpInfeasible) || has(Fault::kQpIterationLimit) ||
            has(Fault::kQpNumerical);
   }
 };

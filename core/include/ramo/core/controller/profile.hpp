@@ -17,9 +17,9 @@ struct TrapezoidParams {
 
 /// Desired path velocity for this cycle.
 /// @param s       current path coordinate, clamped to [0, 1]
-/// @param v_prev  the path velocity achieved in the previous cycle (the QP's s-dot), 1/s;
-///                0 at start. Ramping from the achieved value (not the previous desired
-///                one) makes a held motion restart with an a_max ramp instead of a jump.
+/// @param v_prev  the profile's value of the previous cycle, 1/s; 0 at start. (Ramping
+///                from the achieved s-dot instead would make a held motion lose its drive:
+///                the controller limits joint accelerations so a restart is a ramp anyway.)
 /// @param dt      cycle period, s (> 0)
 [[nodiscard]] inline double trapezoidVelocity(const TrapezoidParams& p, double s, double v_prev, double dt) {
   const double remaining = std::max(0.0, 1.0 - std::clamp(s, 0.0, 1.0));

@@ -1,0 +1,534 @@
+#pragma once
+/// Implementation of Controller<D> (controller.hpp). Included by the one .cpp per
+/// deployment that instantiates it; nothing else needs this header.
+
+#include <algorithm>
+#include <cmath>
+
+#include "ramo/core/controller/controller.hpp"
+#include "ramo/core/controller/safe_stop.hpp"
+#include "ramo/core/qp/qp_builder_impl.hpp"
+#include "ramo/core/qp/qp_solver_impl.hpp"
+
+namespace ramo {
+
+namespace detail {
+inline bool finitePose(const Pose& p) { return p.R.allFinite() && p.p.allFinite(); }
+}  // namespace detail
+
+template <class D>
+Controller<D>::Controller() {
+  for (auto& c : candidates_) c.row.setZero();
+}
+
+template <class D>
+ControllerStatus Controller<D>::configure(const Chain<kJ>& chain, const Model& model, const Deformation& deformation,
+                                          const Manifold& manifold, const Config& config) {
+  const ConstraintGains& g = config.gains;
+  const double ks[] = {g.k1, g.k2, g.k3, g.k4, g.k6, g.k_tool, g.k_traj, g.k_skin};
+  const double ws[] = {g.w2, g.w3, g.w4, g.w5, g.w6, g.w_tool, g.w_traj, g.w_skin};
+  for (double k : ks) {
+    if (!(k > 0.0) || !std::isfinite(k)) return ControllerStatus::kBadConfig;
+  }
+  for (double w : ws) {
+    if (!(w > 0.0) || !std::isfinite(w)) return ControllerStatus::kBadConfig;
+  }
+  if (!(config.dt > 0.0) || !(g.regularisation > 0.0) || !(config.profile.v_max > 0.0) ||
+      !(config.profile.a_max > 0.0) || !(config.d_th >= 0.0) || !(config.influence > 0.0)) {
+    return ControllerStatus::kBadConfig;
+  }
+  for (int i = 0; i < kJ; ++i) {
+    if (!(config.joint_acceleration[i] > 0.0)) return ControllerStatus::kBadConfig;
+  }
+  if (config.tool_hull.count < 0 || config.tool_hull.count > D::kToolHullSpheres || config.traj_hull.count < 0 ||
+      config.traj_hull.count > D::kTrajHullSpheres) {
+    return ControllerStatus::kBadConfig;
+  }
+  for (double s : config.instance_s) {
+    if (!(s >= 0.0 && s <= 1.0)) return ControllerStatus::kBadConfig;
+  }
+  if (config.skin_count < 0 || config.skin_count > D::kSkinCells) return ControllerStatus::kBadSkinCell;
+  for (int c = 0; c < config.skin_count; ++c) {
+    const auto& cell = config.skin[static_cast<std::size_t>(c)];
+    if (cell.body < 0 || cell.body > kJ || !(cell.influence > 0.0) || !(cell.stop_distance >= 0.0)) {
+      return ControllerStatus::kBadSkinCell;
+    }
+  }
+  chain_ = chain;
+  model_ = model;
+  deformation_ = deformation;
+  manifold_ = manifold;
+  config_ = config;
+  solver_.settings.max_iterations = D::kQpIterationCap;
+  solver_.resetWarmStart();
+  configured_ = true;
+  started_ = false;
+  return ControllerStatus::kOk;
+}
+
+template <class D>
+bool Controller<D>::inputsFinite(const Inputs& in) const {
+  if (!std::isfinite(in.t) || !in.q.allFinite() || !in.qd.allFinite()) return false;
+  if (in.object_known && !detail::finitePose(in.object)) return false;
+  if (in.obstacle_count < 0 || in.obstacle_count > D::kConvexObstacles) return false;
+  if (in.obstacle_count > 0 && in.obstacles == nullptr) return false;
+  for (int i = 0; i < in.obstacle_count; ++i) {
+    const collision::ConvexObstacle& o = in.obstacles[i];
+    if (!detail::finitePose(o.pose) || !std::isfinite(o.radius) || !std::isfinite(o.half_length) ||
+        !o.half_extents.allFinite()) {
+      return false;
+    }
+  }
+  for (int c = 0; c < config_.skin_count; ++c) {
+    const SkinReading& r = in.skin[static_cast<std::size_t>(c)];
+    if (r.valid && std::isnan(r.distance)) return false;
+  }
+  return true;
+}
+
+template <class D>
+void Controller<D>::evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const {
+  const ChiTraj chi_traj = chi_.template segment<kTraj>(kIdxLm);
+  traj::evaluateTrajectory(model_, deformation_, orientation_, s, chi_traj, pt);
+  // Model frame -> world (rotation only for directions and Jacobians).
+  const Mat3& Rm = model_frame_.R;
+  pt.position.p = model_frame_ * pt.position.p;
+  pt.position.f_lm = model_frame_ * pt.position.f_lm;
+  pt.position.dp_ds = Rm * pt.position.dp_ds;
+  pt.position.dp_dchi = Rm * pt.position.dp_dchi;
+}
+
+template <class D>
+void Controller<D>::trajectoryAt(double s, Pose& out) const {
+  traj::TrajectoryPoint<kM, kH> pt;
+  evaluateTrajectoryWorld(s, pt);
+  out.p = pt.position.p;
+  out.R = pt.orientation.R;
+}
+
+template <class D>
+ControllerStatus Controller<D>::start(const Inputs& in) {
+  if (!configured_) return ControllerStatus::kNotConfigured;
+  if (!in.q.allFinite() || !detail::finitePose(in.object)) return ControllerStatus::kNonFiniteStart;
+  forwardKinematics(chain_, kin_, in.q);
+  const Pose tool0 = kin_.tool;
+  orientation_.setStart(tool0.R);
+  manifold::setInitialTaskFrame(manifold_, in.object.R, tool0.R);
+  model_frame_ = config_.model_in_object_frame ? in.object : Pose::identity();
+
+  chi_.setZero();
+  // chi_am: preferred value, else the middle of finite bounds, else 0.
+  const auto& b = manifold_.bounds;
+  ChiAm am = ChiAm::Zero();
+  for (int i = 0; i < kAm; ++i) {
+    if (b.has_preferred[static_cast<std::size_t>(i)]) {
+      am[i] = b.preferred[i];
+    } else if (std::isfinite(b.lower[i]) && std::isfinite(b.upper[i])) {
+      am[i] = 0.5 * (b.lower[i] + b.upper[i]);
+    } else if (std::isfinite(b.lower[i])) {
+      am[i] = std::max(0.0, b.lower[i]);
+    } else if (std::isfinite(b.upper[i])) {
+      am[i] = std::min(0.0, b.upper[i]);
+    }
+  }
+  chi_.template segment<kAm>(kIdxAm) = am;
+  (void)manifold::goalPose(manifold_, in.object, am, goal_);
+  orientation_.setTarget(goal_.R);
+
+  // chi_lm: PPCA posterior mean (W'W + sigma^2 I)^-1 W' r for the two conditions
+  // f_lm(0) = p_tool and f_lm(1) = p_G, with W the stacked world-frame bases.
+  typename Model::Point p0, p1;
+  const typename Model::VecM zero = Model::VecM::Zero();
+  model_.evaluate(0.0, zero, p0);
+  model_.evaluate(1.0, zero, p1);
+  Eigen::Matrix<double, 6, kM> W;
+  W.template topRows<3>() = model_frame_.R * p0.W;
+  W.template bottomRows<3>() = model_frame_.R * p1.W;
+  Eigen::Matrix<double, 6, 1> r;
+  r.template head<3>() = tool0.p - model_frame_ * p0.f;
+  r.template tail<3>() = goal_.p - model_frame_ * p1.f;
+  const double sigma2 = std::max(model_.sigma2(), 1e-12);
+  Eigen::Matrix<double, kM, kM> A = W.transpose() * W;
+  A.diagonal().array() += sigma2;
+  chi_.template segment<kM>(kIdxLm) = A.ldlt().solve(W.transpose() * r);
+
+  chi_dot_.setZero();
+  qd_cmd_ = in.qd;
+  v_s_ = 0.0;
+  last_progress_t_ = in.t;
+  last_progress_s_ = 0.0;
+  solver_.resetWarmStart();
+  started_ = true;
+  return ControllerStatus::kOk;
+}
+
+template <class D>
+void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool) {
+  if (candidate_count_ >= static_cast<int>(candidates_.size())) {
+    // Full: replace the farthest candidate if this one is nearer.
+    int far = 0;
+    for (int i = 1; i < candidate_count_; ++i) {
+      if (candidates_[static_cast<std::size_t>(i)].distance > candidates_[static_cast<std::size_t>(far)].distance) {
+        far = i;
+      }
+    }
+    if (candidates_[static_cast<std::size_t>(far)].distance <= d) return;
+    candidates_[static_cast<std::size_t>(far)] = DistanceCandidate{d, row, tool};
+  } else {
+    candidates_[static_cast<std::size_t>(candidate_count_++)] = DistanceCandidate{d, row, tool};
+  }
+  if (tool) {
+    min_tool_ = std::min(min_tool_, d);
+  } else {
+    min_traj_ = std::min(min_traj_, d);
+  }
+}
+
+template <class D>
+void Controller<D>::collectToolHull(const Inputs& in) {
+  const double reach = config_.d_th + config_.influence;
+  const auto& hull = config_.tool_hull;
+  RowV row;
+  Eigen::Matrix<double, 1, kJ> rj;
+  for (int i = 0; i < hull.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    collision::WorldSphere ws;
+    ws.centre = kin_.tool * hull.spheres[k].centre;
+    ws.radius = hull.spheres[k].radius;
+    collision::Proximity prox;
+    if (in.cloud != nullptr && in.cloud->query(ws, reach, prox)) {
+      collision::distanceRowJoints(kin_, chain_, kJ, ws.centre, prox.gradient, rj);
+      row.setZero();
+      row.template head<kJ>() = rj;
+      addDistanceCandidate(prox.distance, row, true);
+    }
+    for (int o = 0; o < in.obstacle_count; ++o) {
+      if (collision::distance(ws, in.obstacles[o], reach, prox)) {
+        collision::distanceRowJoints(kin_, chain_, kJ, ws.centre, prox.gradient, rj);
+        row.setZero();
+        row.template head<kJ>() = rj;
+        addDistanceCandidate(prox.distance, row, true);
+      }
+    }
+  }
+}
+
+template <class D>
+void Controller<D>::collectTrajectoryHull(const Inputs& in) {
+  const double reach = config_.d_th + config_.influence;
+  const auto& hull = config_.traj_hull;
+  if (hull.count == 0) return;
+  const double s_now = chi_[kIdxS];
+  RowV row;
+  for (int h = 0; h < kH; ++h) {
+    const double sh = config_.instance_s[static_cast<std::size_t>(h)];
+    // An instance the tool has passed no longer shapes the motion.
+    if (sh < s_now) continue;
+    evaluateTrajectoryWorld(sh, inst_);
+    const Mat3& Rf = inst_.orientation.R;
+    // d(omega_f)/d(chi_am) at this instance: d_target * dw_dchi.
+    const Eigen::Matrix<double, 3, kAm> dw_am = inst_.orientation.d_target * goal_.dw_dchi;
+    for (int i = 0; i < hull.count; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      collision::WorldSphere ws;
+      const Vec3 arm = Rf * hull.spheres[k].centre;
+      ws.centre = inst_.position.p + arm;
+      ws.radius = hull.spheres[k].radius;
+      auto emit = [&](const collision::Proximity& prox) {
+        row.setZero();
+        // c = f_p(s_h, chi_traj) + R_f(s_h) o: dc/dchi_traj = dp_dchi, dc/dchi_am = -[R_f o]x dw_am.
+        row.template segment<kTraj>(kJ + kIdxLm) = prox.gradient.transpose() * inst_.position.dp_dchi;
+        row.template segment<kAm>(kJ + kIdxAm) = -(prox.gradient.transpose() * so3::hat(arm) * dw_am);
+        addDistanceCandidate(prox.distance, row, false);
+      };
+      collision::Proximity prox;
+      if (in.cloud != nullptr && in.cloud->query(ws, reach, prox)) emit(prox);
+      for (int o = 0; o < in.obstacle_count; ++o) {
+        if (collision::distance(ws, in.obstacles[o], reach, prox)) emit(prox);
+      }
+    }
+  }
+}
+
+template <class D>
+void Controller<D>::fallbackCommand(const Inputs& in, Outputs& out) {
+  qd_cmd_ = safeStopVelocity<kJ>(qd_cmd_, config_.joint_acceleration, config_.dt);
+  chi_dot_.setZero();
+  out.fallback = true;
+  out.qd_cmd = qd_cmd_;
+  out.q_target = in.q.allFinite() ? VecJ(in.q + qd_cmd_ * config_.dt) : VecJ(out.q_target);
+  out.chi = chi_;
+  out.chi_dot = chi_dot_;
+}
+
+template <class D>
+void Controller<D>::step(const Inputs& in, Outputs& out) {
+  std::int64_t (*const clock)() = config_.clock_ns;
+  const std::int64_t t0 = clock != nullptr ? clock() : 0;
+  std::int64_t mark = t0;
+  auto lap = [&](std::int64_t& slot) {
+    if (clock == nullptr) return;
+    const std::int64_t now = clock();
+    slot = now - mark;
+    mark = now;
+  };
+  out.timing = StepTiming{};
+  out.faults.clear();
+  out.fallback = false;
+  out.goal_reached = false;
+  out.stalled = false;
+  out.distance_rows = out.distance_candidates = out.skin_rows = 0;
+  out.qp_iterations = 0;
+  out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = std::numeric_limits<double>::infinity();
+  if (!started_) {
+    out.faults.set(Fault::kNotStarted);
+    fallbackCommand(in, out);
+    return;
+  }
+  if (!inputsFinite(in)) {
+    out.faults.set(Fault::kNonFiniteInput);
+    fallbackCommand(in, out);
+    return;
+  }
+  forwardKinematics(chain_, kin_, in.q);
+  out.tool = kin_.tool;
+  if (!in.object_known) {
+    out.faults.set(Fault::kObjectUnknown);
+    fallbackCommand(in, out);
+    return;
+  }
+
+  const ConstraintGains& g = config_.gains;
+  const double dt = config_.dt;
+  const double s = chi_[kIdxS];
+  const ChiAm am = chi_.template segment<kAm>(kIdxAm);
+  lap(out.timing.kinematics);
+
+  // Goal on the manifold and the orientation profile's target.
+  (void)manifold::goalPose(manifold_, in.object, am, goal_);
+  orientation_.setTarget(goal_.R);
+  manifold::manifoldRows(manifold_, am, manifold_rows_);
+  lap(out.timing.manifold);
+  evaluateTrajectoryWorld(s, here_);
+  evaluateTrajectoryWorld(1.0, end_);
+  lap(out.timing.trajectory);
+
+  log_.count = 0;
+  Builder& b = builder_;
+  (void)b.begin(problem_, kJ, kF, g.regularisation);
+  RowV row;
+
+  // 8: joint velocity bounds that keep every joint stoppable inside its position limits.
+  VecJ lbq, ubq;
+  stoppableVelocityBounds<kJ>(in.q, chain_.lower, chain_.upper, chain_.velocity_limit, config_.joint_acceleration, dt,
+                              lbq, ubq);
+  for (int j = 0; j < kJ; ++j) {
+    // ... and within the acceleration limit of the last command, so the command never
+    // jumps. Where the two disagree (a joint too fast to stop in its room), braking wins.
+    const double dv = config_.joint_acceleration[j] * dt;
+    double lo = std::max(lbq[j], qd_cmd_[j] - dv);
+    double hi = std::min(ubq[j], qd_cmd_[j] + dv);
+    if (lo > hi) {
+      lo = hi = qd_cmd_[j] > 0.0 ? std::max(qd_cmd_[j] - dv, lbq[j]) : std::min(qd_cmd_[j] + dv, ubq[j]);
+    }
+    (void)b.setBounds(j, lo, hi);
+    if (in.q[j] <= chain_.lower[j] || in.q[j] >= chain_.upper[j]) out.faults.set(Fault::kJointLimit);
+  }
+  // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max.
+  (void)b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt),
+                    std::min(config_.profile.v_max, (1.0 - s) / dt));
+
+  // 1 and 2: manifold bounds (hard) and preferred values (soft).
+  for (int r = 0; r < manifold_rows_.count; ++r) {
+    const auto& mr = manifold_rows_.rows[static_cast<std::size_t>(r)];
+    switch (mr.kind) {
+      case manifold::ManifoldRowKind::kBound:
+        (void)b.setBounds(kJ + kIdxAm + mr.variable, g.k1 * (mr.lower - mr.value), g.k1 * (mr.upper - mr.value));
+        break;
+      case manifold::ManifoldRowKind::kNonlinearBound:
+        row.setZero();
+        row.template segment<kAm>(kJ + kIdxAm) = mr.gradient;
+        (void)b.addHardInequality(row, std::isfinite(mr.lower) ? g.k1 * (mr.lower - mr.value) : -qp::kInf,
+                                  std::isfinite(mr.upper) ? g.k1 * (mr.upper - mr.value) : qp::kInf);
+        logRow(RowFamily::kManifoldNonlinear, mr.value, g.k1, row);
+        break;
+      case manifold::ManifoldRowKind::kPreferred:
+        row.setZero();
+        row.template segment<kAm>(kJ + kIdxAm) = mr.gradient;
+        (void)b.addSoftEquality(row, -g.k2 * mr.value, g.w2);
+        logRow(RowFamily::kPreferred, mr.value, g.k2, row);
+        break;
+    }
+  }
+
+  // 3: f_p(1, chi_traj) - p_G(chi_am) -> 0.
+  {
+    const Vec3 e3 = end_.position.p - goal_.p;
+    for (int a = 0; a < 3; ++a) {
+      row.setZero();
+      row.template segment<kTraj>(kJ + kIdxLm) = end_.position.dp_dchi.row(a);
+      row.template segment<kAm>(kJ + kIdxAm) = -goal_.dp_dchi.row(a);
+      (void)b.addSoftEquality(row, -g.k3 * e3[a], g.w3);
+      logRow(RowFamily::kGoal, e3[a], g.k3, row);
+    }
+  }
+  // 4: deformation amplitudes -> 0.
+  for (int h = 0; h < 2 * kH; ++h) {
+    row.setZero();
+    row[kJ + kIdxN + h] = 1.0;
+    (void)b.addSoftEquality(row, -g.k4 * chi_[kIdxN + h], g.w4);
+    logRow(RowFamily::kAmplitude, chi_[kIdxN + h], g.k4, row);
+  }
+  // 5: sdot follows the reactive trapezoid (eq. 13, no feedback term).
+  // The profile runs on its own desired value: a held motion keeps asking for v_max and
+  // the joint acceleration bounds above make the restart a ramp.
+  const double v_s = trapezoidVelocity(config_.profile, s, v_s_, dt);
+  v_s_ = v_s;
+  row.setZero();
+  row[kJ + kIdxS] = 1.0;
+  (void)b.addSoftEquality(row, v_s, g.w5);
+  logRow(RowFamily::kProgress, v_s, 0.0, row);
+
+  // 6: task frame follows f(s, chi_traj): position (eq. 19) and orientation (eq. 20).
+  typename Chain<kJ>::Jacobian Jt;
+  toolJacobian(kin_, chain_, Jt);
+  {
+    const Vec3 e6 = kin_.tool.p - here_.position.p;
+    for (int a = 0; a < 3; ++a) {
+      row.setZero();
+      row.template head<kJ>() = Jt.row(a);
+      row[kJ + kIdxS] = -here_.position.dp_ds[a];
+      row.template segment<kTraj>(kJ + kIdxLm) = -here_.position.dp_dchi.row(a);
+      (void)b.addSoftEquality(row, -g.k6 * e6[a], g.w6);
+      logRow(RowFamily::kFollowPosition, e6[a], g.k6, row);
+    }
+    const Vec3 delta = so3::rotationError(kin_.tool.R, here_.orientation.R);
+    const auto dd = so3::rotationErrorDerivative(kin_.tool.R, here_.orientation.R, delta);
+    const Eigen::Matrix<double, 3, kJ> Jq = dd.d_omega * Jt.template bottomRows<3>();
+    const Vec3 Js = dd.d_omega_f * here_.orientation.omega_s;
+    const Eigen::Matrix<double, 3, kAm> Jam = dd.d_omega_f * here_.orientation.d_target * goal_.dw_dchi;
+    for (int a = 0; a < 3; ++a) {
+      row.setZero();
+      row.template head<kJ>() = Jq.row(a);
+      row[kJ + kIdxS] = Js[a];
+      row.template segment<kAm>(kJ + kIdxAm) = Jam.row(a);
+      (void)b.addSoftEquality(row, -g.k6 * delta[a], g.w6);
+      logRow(RowFamily::kFollowOrientation, delta[a], g.k6, row);
+    }
+  }
+
+  std::int64_t build_before = 0;
+  lap(build_before);
+  // 7: hull distances >= d_th; the kMaxDistanceRows nearest become soft inequalities.
+  candidate_count_ = 0;
+  min_tool_ = min_traj_ = std::numeric_limits<double>::infinity();
+  collectToolHull(in);
+  collectTrajectoryHull(in);
+  out.distance_candidates = candidate_count_;
+  for (int i = 0; i < candidate_count_; ++i) order_[static_cast<std::size_t>(i)] = i;
+  const int keep = std::min(candidate_count_, D::kMaxDistanceRows);
+  if (candidate_count_ > keep) {
+    std::nth_element(order_.begin(), order_.begin() + keep, order_.begin() + candidate_count_, [&](int x, int y) {
+      const double dx = candidates_[static_cast<std::size_t>(x)].distance;
+      const double dy = candidates_[static_cast<std::size_t>(y)].distance;
+      return dx < dy || (dx == dy && x < y);  // deterministic tie-break
+    });
+    std::sort(order_.begin(), order_.begin() + keep);
+  }
+  for (int i = 0; i < keep; ++i) {
+    const DistanceCandidate& c = candidates_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+    const double k = c.tool ? g.k_tool : g.k_traj;
+    const double w = c.tool ? g.w_tool : g.w_traj;
+    if (b.addSoftInequality(c.row, -k * (c.distance - config_.d_th), qp::kInf, w) == qp::BuildStatus::kOk) {
+      ++out.distance_rows;
+      logRow(c.tool ? RowFamily::kToolDistance : RowFamily::kTrajDistance, c.distance, k, c.row);
+    }
+  }
+  out.min_tool_distance = min_tool_;
+  out.min_traj_distance = min_traj_;
+  lap(out.timing.distances);
+  if (std::min(min_tool_, min_traj_) < config_.d_th) out.faults.set(Fault::kClearance);
+
+  // 8: skin proximity: n' v_cell <= k_skin (d - d_stop) for every cell within its influence.
+  for (int c = 0; c < config_.skin_count; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    const SkinReading& rd = in.skin[k];
+    const SkinCellConfig& cell = config_.skin[k];
+    if (!rd.valid) {
+      out.faults.set(Fault::kSkinStale);
+      continue;
+    }
+    out.min_skin_distance = std::min(out.min_skin_distance, rd.distance);
+    if (rd.distance >= cell.influence) continue;
+    const Pose frame = kin_.body[static_cast<std::size_t>(cell.body)] * cell.offset;
+    Eigen::Matrix<double, 3, kJ> Jv;
+    pointJacobianLinear(kin_, chain_, cell.body, frame.p, Jv);
+    row.setZero();
+    row.template head<kJ>() = frame.R.col(2).transpose() * Jv;
+    if (b.addSoftInequality(row, -qp::kInf, g.k_skin * (rd.distance - cell.stop_distance), g.w_skin) ==
+        qp::BuildStatus::kOk) {
+      ++out.skin_rows;
+      logRow(RowFamily::kSkin, rd.distance, g.k_skin, row);
+    }
+  }
+
+  (void)b.finish();
+  out.qp_variables = problem_.n;
+  out.qp_rows = problem_.m;
+  lap(out.timing.qp_build);
+  out.timing.qp_build += build_before;
+  const qp::QpStatus st = solver_.solve(problem_, solution_);
+  lap(out.timing.qp_solve);
+  out.qp_status = st;
+  out.qp_iterations = solution_.iterations;
+  out.active_constraints = solution_.active;
+  const bool use = st == qp::QpStatus::kOptimal || (st == qp::QpStatus::kIterationLimit && solution_.feasible);
+  if (!use) {
+    switch (st) {
+      case qp::QpStatus::kIterationLimit: out.faults.set(Fault::kQpIterationLimit); break;
+      case qp::QpStatus::kInfeasible: out.faults.set(Fault::kQpInfeasible); break;
+      default: out.faults.set(Fault::kQpNumerical); break;
+    }
+    fallbackCommand(in, out);
+    fillOutputs(in, out);
+    if (clock != nullptr) out.timing.total = clock() - t0;
+    return;
+  }
+
+  // Integrate the feature variables; the joints are integrated by the drives.
+  qd_cmd_ = solution_.x.template head<kJ>();
+  chi_dot_ = solution_.x.template segment<kF>(kJ);
+  chi_ += chi_dot_ * dt;
+  chi_[kIdxS] = std::clamp(chi_[kIdxS], 0.0, 1.0);
+  out.v_s = v_s;
+  out.qd_cmd = qd_cmd_;
+  out.q_target = in.q + qd_cmd_ * dt;
+  out.chi = chi_;
+  out.chi_dot = chi_dot_;
+  fillOutputs(in, out);
+  if (clock != nullptr) out.timing.total = clock() - t0;
+}
+
+template <class D>
+void Controller<D>::fillOutputs(const Inputs& in, Outputs& out) {
+  out.p_f = here_.position.p;
+  out.f_lm = here_.position.f_lm;
+  out.goal.p = goal_.p;
+  out.goal.R = goal_.R;
+  out.goal_position_error = (kin_.tool.p - goal_.p).norm();
+  out.goal_orientation_error = so3::log(kin_.tool.R * goal_.R.transpose()).norm();
+  out.tracking_error = (kin_.tool.p - here_.position.p).norm();
+  const double s = chi_[kIdxS];
+  out.goal_reached = s >= 1.0 - 1e-9 && out.goal_position_error <= config_.goal_position_tol &&
+                     out.goal_orientation_error <= config_.goal_orientation_tol;
+  if (s - last_progress_s_ > config_.stall_progress || out.goal_reached) {
+    last_progress_s_ = s;
+    last_progress_t_ = in.t;
+  } else if (s < last_progress_s_) {
+    last_progress_s_ = s;  // pushed back: progress is measured from here
+  }
+  out.stalled = !out.goal_reached && in.t - last_progress_t_ > config_.stall_timeout;
+  if (out.stalled) out.faults.set(Fault::kStalled);
+}
+
+}  // namespace ramo

@@ -1,0 +1,17 @@
+#include "ramo/core/controller/controller.hpp"
+
+namespace ramo {
+
+const char* toString(ControllerStatus s) {
+  switch (s) {
+    case ControllerStatus::kOk: return "ok";
+    case ControllerStatus::kBadConfig:
+      return "bad controller configuration (dt, gains, weights, profile, thresholds, accelerations, hulls or instance s)";
+    case ControllerStatus::kBadSkinCell: return "a skin cell is on a body outside the chain or has a bad distance";
+    case ControllerStatus::kNotConfigured: return "controller not configured";
+    case ControllerStatus::kNonFiniteStart: return "start() got a non-finite joint position or object pose";
+  }
+  return "unknown controller status";
+}
+
+}  // namespace ramo

@@ -1,0 +1,87 @@
+// Full Controller<SuctionDims>::step in the bin scene: 50 000-point cloud, 3 convex
+// obstacles, a 4-sphere tool hull and 5 trajectory instances of 3 spheres (issue 7).
+// BM_ControllerStep: Google Benchmark's own timing of one step along the approach.
+// BM_ControllerCycles: 10 000 consecutive cycles timed one by one: median, p99, max,
+// and the median of every component (Outputs::timing).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "../support/controller_scene.hpp"
+
+namespace {
+
+std::int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void BM_ControllerStep(benchmark::State& st) {
+  auto scene = ramo::test::makeBinScene();
+  auto in = scene.start;
+  ramo::test::SuctionController::Outputs out;
+  int k = 0;
+  for (auto _ : st) {
+    in.t = k++ * scene.controller->config().dt;
+    scene.controller->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+    if (out.goal_reached || k > 4000) {  // restart the approach
+      st.PauseTiming();
+      scene = ramo::test::makeBinScene();
+      in = scene.start;
+      k = 0;
+      st.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(out.qd_cmd.data());
+  }
+}
+BENCHMARK(BM_ControllerStep)->Unit(benchmark::kMicrosecond);
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+void BM_ControllerCycles(benchmark::State& st) {
+  auto cfg = ramo::test::suctionConfig();
+  cfg.clock_ns = &nowNs;
+  for (auto _ : st) {
+    auto scene = ramo::test::makeBinScene(50000, cfg);
+    auto in = scene.start;
+    ramo::test::SuctionController::Outputs out;
+    std::vector<double> total, kin, man, traj, dist, build, solve, iters, rows;
+    for (int k = 0; k < 10000; ++k) {
+      in.t = k * cfg.dt;
+      scene.controller->step(in, out);
+      total.push_back(1e-3 * static_cast<double>(out.timing.total));
+      kin.push_back(1e-3 * static_cast<double>(out.timing.kinematics));
+      man.push_back(1e-3 * static_cast<double>(out.timing.manifold));
+      traj.push_back(1e-3 * static_cast<double>(out.timing.trajectory));
+      dist.push_back(1e-3 * static_cast<double>(out.timing.distances));
+      build.push_back(1e-3 * static_cast<double>(out.timing.qp_build));
+      solve.push_back(1e-3 * static_cast<double>(out.timing.qp_solve));
+      iters.push_back(out.qp_iterations);
+      rows.push_back(out.distance_rows);
+      in.q = out.q_target;
+      in.qd = out.qd_cmd;
+    }
+    st.counters["median_us"] = percentile(total, 0.5);
+    st.counters["p99_us"] = percentile(total, 0.99);
+    st.counters["max_us"] = percentile(total, 1.0);
+    st.counters["kinematics_us"] = percentile(kin, 0.5);
+    st.counters["manifold_us"] = percentile(man, 0.5);
+    st.counters["trajectory_us"] = percentile(traj, 0.5);
+    st.counters["distances_us"] = percentile(dist, 0.5);
+    st.counters["qp_build_us"] = percentile(build, 0.5);
+    st.counters["qp_solve_us"] = percentile(solve, 0.5);
+    st.counters["qp_iter_max"] = percentile(iters, 1.0);
+    st.counters["dist_rows_max"] = percentile(rows, 1.0);
+  }
+}
+BENCHMARK(BM_ControllerCycles)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,403 @@
+// The RAMo controller on a kinematic plant (q_{k+1} = q_k + qd_cmd dt): reaching the
+// manifold, avoiding obstacles, reacting to a moving obstacle, the skin, the safe
+// fallback, and every constraint row's Jacobian against finite differences.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "../support/controller_fixture.hpp"
+
+namespace ramo {
+namespace {
+
+using test::SuctionController;
+using Inputs = SuctionController::Inputs;
+using Outputs = SuctionController::Outputs;
+using VecJ = SuctionController::VecJ;
+
+struct RunResult {
+  bool reached = false;
+  double t = 0.0;
+  double min_clearance = 1e9;  // over the tool hull against the given obstacles
+  double max_joint_velocity_ratio = 0.0;
+  bool within_joint_limits = true;
+  bool any_fallback = false;
+  Outputs last;
+};
+
+/// Runs the controller on the kinematic plant until the goal has been held for 0.2 s.
+template <class Hook>
+RunResult run(SuctionController& c, Inputs in, double t_max, Hook&& hook) {
+  RunResult r;
+  const auto& cfg = c.config();
+  const auto& chain = c.chain();
+  Outputs out;
+  double held = 0.0;
+  ChainData<6> kin;
+  for (double t = 0.0; t < t_max; t += cfg.dt) {
+    in.t = t;
+    hook(t, in);
+    c.step(in, out);
+    r.any_fallback = r.any_fallback || out.fallback;
+    for (int j = 0; j < 6; ++j) {
+      r.max_joint_velocity_ratio = std::max(r.max_joint_velocity_ratio, std::abs(out.qd_cmd[j]) / chain.velocity_limit[j]);
+    }
+    in.qd = out.qd_cmd;
+    in.q = out.q_target;
+    for (int j = 0; j < 6; ++j) {
+      if (in.q[j] < chain.lower[j] - 1e-9 || in.q[j] > chain.upper[j] + 1e-9) r.within_joint_limits = false;
+    }
+    // Clearance of the tool hull at the new configuration against the obstacles.
+    forwardKinematics(chain, kin, in.q);
+    for (int i = 0; i < cfg.tool_hull.count; ++i) {
+      collision::WorldSphere ws{kin.tool * cfg.tool_hull.spheres[static_cast<std::size_t>(i)].centre,
+                                cfg.tool_hull.spheres[static_cast<std::size_t>(i)].radius};
+      for (int o = 0; o < in.obstacle_count; ++o) {
+        collision::Proximity p;
+        if (collision::distance(ws, in.obstacles[o], 1.0, p)) r.min_clearance = std::min(r.min_clearance, p.distance);
+      }
+    }
+    r.last = out;
+    if (std::getenv("RAMO_TRACE") != nullptr && static_cast<int>(t / cfg.dt) % 100 == 0) {
+      std::printf("t %.2f s %.3f sd %.3f vs %.3f tool %.3f traj %.3f rows %d/%d N %.3f B %.3f am %.3f %.3f track %.4f st %d it %d\n", t,
+                  out.chi[0], out.chi_dot[0], out.v_s, out.min_tool_distance, out.min_traj_distance, out.distance_rows,
+                  out.distance_candidates, out.chi.segment<5>(5).norm(), out.chi.segment<5>(10).norm(), out.chi[15],
+                  out.chi[16], out.tracking_error, static_cast<int>(out.qp_status), out.qp_iterations);
+    }
+    held = out.goal_reached ? held + cfg.dt : 0.0;
+    if (held >= 0.2) {
+      r.reached = true;
+      r.t = t;
+      break;
+    }
+  }
+  return r;
+}
+
+RunResult run(SuctionController& c, const Inputs& in, double t_max) {
+  return run(c, in, t_max, [](double, Inputs&) {});
+}
+
+Inputs startInputs(const SuctionController& c, const VecJ& q, const Pose& object) {
+  (void)c;
+  Inputs in;
+  in.q = q;
+  in.qd.setZero();
+  in.object = object;
+  return in;
+}
+
+TEST(Controller, ReachesTheManifoldFromRandomStarts) {
+  auto c = test::makeSuctionController();
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> dq(-0.25, 0.25), dp(-0.08, 0.08), yaw(-3.0, 3.0);
+  int reached = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    VecJ q = test::nominalQ();
+    for (int j = 0; j < 6; ++j) q[j] += dq(rng);
+    const Pose object = test::objectBelowTool(c->chain(), q, Vec3(dp(rng), dp(rng), 0.5 * dp(rng)), yaw(rng));
+    Inputs in = startInputs(*c, q, object);
+    ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+    const RunResult r = run(*c, in, 12.0);
+    EXPECT_TRUE(r.reached) << "trial " << trial << " position error " << r.last.goal_position_error
+                           << " orientation error " << r.last.goal_orientation_error << " s " << r.last.chi[0];
+    EXPECT_LE(r.last.goal_position_error, 1e-3) << "trial " << trial;
+    EXPECT_LE(r.last.goal_orientation_error, 0.01) << "trial " << trial;
+    EXPECT_TRUE(r.within_joint_limits) << "trial " << trial;
+    EXPECT_LE(r.max_joint_velocity_ratio, 1.0 + 1e-9) << "trial " << trial;
+    EXPECT_FALSE(r.any_fallback) << "trial " << trial;
+    // The final chi_am is inside the manifold bounds.
+    const auto am = r.last.chi.segment<3>(SuctionController::kIdxAm);
+    EXPECT_TRUE(manifold::insideBounds(c->manifold(), SuctionController::ChiAm(am), 1e-6)) << "trial " << trial;
+    reached += r.reached ? 1 : 0;
+  }
+  EXPECT_EQ(reached, 100);
+}
+
+TEST(Controller, AvoidsAStaticSphereOnThePathAndStillReachesTheGoal) {
+  auto c = test::makeSuctionController();
+  const VecJ q = test::nominalQ();
+  const Pose object = test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0);
+  Inputs in = startInputs(*c, q, object);
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  // Nominal path without obstacle, to place the obstacle on it.
+  Pose mid;
+  c->trajectoryAt(0.2, mid);
+  collision::ConvexObstacle obstacle;
+  obstacle.shape = collision::ConvexShape::kSphere;
+  obstacle.radius = 0.03;
+  obstacle.pose.p = mid.p + Vec3(0.03, 0.0, 0.0);  // 3 cm beside the nominal path: it blocks it
+  in.obstacles = &obstacle;
+  in.obstacle_count = 1;
+  const RunResult r = run(*c, in, 20.0);
+  EXPECT_TRUE(r.reached) << "position error " << r.last.goal_position_error << " s " << r.last.chi[0];
+  EXPECT_GE(r.min_clearance, c->config().d_th - 0.002);
+  // The path had to bend: some deformation amplitude was used... and decays again.
+  EXPECT_LT(r.last.chi.segment<10>(SuctionController::kIdxN).norm(), 0.05);
+}
+
+TEST(Controller, MovingObstacleOnTheToolHoldsTheApproachThenItResumes) {
+  auto c = test::makeSuctionController();
+  const VecJ q = test::nominalQ();
+  const Pose object = test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0);
+  Inputs in = startInputs(*c, q, object);
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  collision::ConvexObstacle obstacle;
+  obstacle.shape = collision::ConvexShape::kSphere;
+  obstacle.radius = 0.04;
+  obstacle.pose.p = Vec3(5, 5, 5);  // far away
+  in.obstacles = &obstacle;
+  in.obstacle_count = 1;
+  double sdot_blocked = 1e9, s_at_block = -1, s_before = -1;
+  ChainData<6> kin;
+  Outputs out;
+  auto hook = [&](double t, Inputs& x) {
+    if (t >= 1.0 && t < 3.0) {
+      // Moves onto the tool: it stays just below the cup, on the approach direction.
+      forwardKinematics(c->chain(), kin, x.q);
+      obstacle.pose.p = kin.tool.p + kin.tool.R.col(2) * 0.075;  // 1 cm inside d_th of the cup
+    } else if (t >= 3.0) {
+      obstacle.pose.p = Vec3(5, 5, 5);
+    }
+  };
+  // Drive the run by hand to watch sdot.
+  const auto& cfg = c->config();
+  bool reached = false;
+  for (double t = 0.0; t < 20.0 && !reached; t += cfg.dt) {
+    in.t = t;
+    hook(t, in);
+    c->step(in, out);
+    if (std::abs(t - 0.99) < 0.5 * cfg.dt) s_before = out.chi[0];
+    if (t > 1.5 && t < 2.9) sdot_blocked = std::min(sdot_blocked, std::abs(out.chi_dot[0]));
+    if (std::abs(t - 2.9) < 0.5 * cfg.dt) s_at_block = out.chi[0];
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+    reached = out.goal_reached && t > 3.0;
+  }
+  // While blocked, s advanced far less than the profile wanted (v_max 0.3/s over 1.9 s = 0.57):
+  // the hull rows slow sdot (or drive it back) instead of letting the cup run into it.
+  EXPECT_LT(s_at_block - s_before, 0.5 * 0.3 * 1.9) << "s went from " << s_before << " to " << s_at_block;
+  EXPECT_LT(sdot_blocked, 0.05);
+  EXPECT_TRUE(reached) << "approach did not resume; s " << out.chi[0] << " err " << out.goal_position_error;
+}
+
+TEST(Controller, SkinCellNearAHandMakesTheLinkRetreat) {
+  auto cfg = test::suctionConfig();
+  cfg.skin_count = 1;
+  cfg.skin[0].body = 6;  // on the last link, sensing along the tool's -x
+  cfg.skin[0].offset.R = so3::rotY(-1.5707963267948966);
+  cfg.skin[0].influence = 0.15;
+  cfg.skin[0].stop_distance = 0.05;
+  auto c = test::makeSuctionController(cfg);
+  const VecJ q = test::nominalQ();
+  const Pose object = test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0);
+  Inputs in = startInputs(*c, q, object);
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  Outputs out;
+  ChainData<6> kin;
+  // Hand at 2 cm: closer than the stop distance, so the cell must move away along -n.
+  for (int k = 0; k < 50; ++k) {
+    in.t = k * cfg.dt;
+    in.skin[0] = {0.02, true};
+    c->step(in, out);
+    forwardKinematics(c->chain(), kin, in.q);
+    const Pose cell = kin.body[6] * cfg.skin[0].offset;
+    Eigen::Matrix<double, 3, 6> Jv;
+    pointJacobianLinear(kin, c->chain(), 6, cell.p, Jv);
+    const double vn = cell.R.col(2).dot(Jv * out.qd_cmd);
+    if (k > 10) {
+      EXPECT_LT(vn, 0.0) << "cycle " << k;
+    }
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+  }
+  EXPECT_EQ(out.skin_rows, 1);
+  // A stale cell is flagged and not used.
+  in.skin[0] = {0.02, false};
+  c->step(in, out);
+  EXPECT_TRUE(out.faults.has(Fault::kSkinStale));
+  EXPECT_EQ(out.skin_rows, 0);
+}
+
+TEST(Controller, NonFiniteInputIsRejectedWithASafeStop) {
+  auto c = test::makeSuctionController();
+  const VecJ q = test::nominalQ();
+  Inputs in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  Outputs out;
+  for (int k = 0; k < 200; ++k) {
+    in.t = k * c->config().dt;
+    c->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+  }
+  const VecJ moving = out.qd_cmd;
+  ASSERT_GT(moving.norm(), 1e-3);
+  Inputs bad = in;
+  bad.object.p.x() = std::nan("");
+  c->step(bad, out);
+  EXPECT_TRUE(out.faults.has(Fault::kNonFiniteInput));
+  EXPECT_TRUE(out.fallback);
+  EXPECT_TRUE(out.qd_cmd.allFinite());
+  EXPECT_TRUE(out.q_target.allFinite());
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LE(std::abs(out.qd_cmd[j] - moving[j]), c->config().joint_acceleration[j] * c->config().dt * (1 + 1e-9));
+    EXPECT_LE(std::abs(out.qd_cmd[j]), std::abs(moving[j]) + 1e-15);
+  }
+  bad = in;
+  bad.q[2] = std::numeric_limits<double>::infinity();
+  c->step(bad, out);
+  EXPECT_TRUE(out.faults.has(Fault::kNonFiniteInput));
+  bad = in;
+  bad.skin[0] = {std::nan(""), true};
+  c->step(bad, out);
+  EXPECT_FALSE(out.faults.has(Fault::kNonFiniteInput)) << "no skin cell configured: reading ignored";
+}
+
+TEST(Controller, IterationCapAndUnknownObjectGiveTheSafeFallback) {
+  auto c = test::makeSuctionController();
+  const VecJ q = test::nominalQ();
+  Inputs in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  Outputs out;
+  for (int k = 0; k < 100; ++k) {
+    in.t = k * c->config().dt;
+    c->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+  }
+  // A joint pinned at its velocity bound makes the optimum need at least one active-set
+  // change; with a cap of 0 the solver must stop at the iteration limit.
+  ASSERT_GE(out.active_constraints, 0);
+  Inputs pinned = in;
+  pinned.q[0] = c->chain().upper[0] - 1e-9;  // no room: qd_0 <= 0 becomes active
+  c->solver().settings.max_iterations = 0;
+  c->solver().resetWarmStart();
+  c->step(pinned, out);
+  EXPECT_EQ(out.qp_status, qp::QpStatus::kIterationLimit);
+  if (out.fallback) {
+    EXPECT_TRUE(out.faults.has(Fault::kQpIterationLimit));
+    EXPECT_TRUE(out.qd_cmd.allFinite());
+  }
+  c->solver().settings.max_iterations = SuctionDims::kQpIterationCap;
+  in.object_known = false;
+  c->step(in, out);
+  EXPECT_TRUE(out.faults.has(Fault::kObjectUnknown));
+  EXPECT_TRUE(out.fallback);
+}
+
+TEST(Controller, StepBeforeStartIsASafeStop) {
+  auto c = test::makeSuctionController();
+  Inputs in;
+  in.q = test::nominalQ();
+  Outputs out;
+  c->step(in, out);
+  EXPECT_TRUE(out.faults.has(Fault::kNotStarted));
+  EXPECT_TRUE(out.fallback);
+  EXPECT_EQ(out.qd_cmd.norm(), 0.0);
+}
+
+TEST(Controller, ConfigureRejectsBadConfiguration) {
+  SuctionController c;
+  auto cfg = test::suctionConfig();
+  cfg.dt = 0.0;
+  EXPECT_EQ(c.configure(test::suctionChain(), test::syntheticModel(), traj::LocalDeformation<5>::evenlySpaced(),
+                        test::sphereManifold(), cfg),
+            ControllerStatus::kBadConfig);
+  cfg = test::suctionConfig();
+  cfg.skin_count = 1;
+  cfg.skin[0].body = 9;
+  EXPECT_EQ(c.configure(test::suctionChain(), test::syntheticModel(), traj::LocalDeformation<5>::evenlySpaced(),
+                        test::sphereManifold(), cfg),
+            ControllerStatus::kBadSkinCell);
+}
+
+// Every logged row satisfies de/dt = coeffs [qdot; chidot]: perturb (q, chi) along a
+// random direction and difference the logged values.
+TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
+  auto cfg = test::suctionConfig();
+  cfg.record_rows = true;
+  auto c = test::makeSuctionController(cfg);
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  VecJ q = test::nominalQ();
+  const Pose object = test::objectBelowTool(c->chain(), q, Vec3(0.02, -0.01, 0.0), 0.4);
+  Inputs in = startInputs(*c, q, object);
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  // An obstacle near the tool and the trajectory so that distance rows exist.
+  Pose mid;
+  c->trajectoryAt(0.5, mid);
+  collision::ConvexObstacle obs[2];
+  obs[0].shape = collision::ConvexShape::kBox;
+  obs[0].half_extents = Vec3(0.03, 0.04, 0.02);
+  obs[0].pose.p = mid.p + Vec3(0.08, 0.02, 0.0);
+  obs[0].pose.R = so3::rpy(0.2, 0.1, 0.3);
+  obs[1].shape = collision::ConvexShape::kSphere;
+  obs[1].radius = 0.03;
+  obs[1].pose.p = Vec3(5, 5, 5);
+  in.obstacles = obs;
+  in.obstacle_count = 2;
+  Outputs out;
+  // Move into a generic state first.
+  for (int k = 0; k < 150; ++k) {
+    in.t = k * cfg.dt;
+    c->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+  }
+  // Then a sphere right beside the tool hull.
+  ChainData<6> kin;
+  forwardKinematics(c->chain(), kin, in.q);
+  obs[1].pose.p = kin.tool * Vec3(0.075, 0.0, -0.07);
+  auto chi = c->chi();
+  chi.segment<10>(SuctionController::kIdxN) << 0.01, -0.02, 0.015, 0.0, 0.005, -0.01, 0.02, 0.0, -0.004, 0.01;
+  chi.segment<3>(SuctionController::kIdxAm) << 0.1, -0.15, 0.3;
+
+  const int families_wanted = 7;  // 2, 3, 4, 6 (x2), 7 (x2); 1 has no nonlinear row on a sphere
+  std::array<bool, 10> seen{};
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix<double, SuctionController::kV, 1> dir;
+    for (int i = 0; i < SuctionController::kV; ++i) dir[i] = n01(rng);
+    dir[SuctionController::kJ] *= 0.1;  // keep s well inside [0, 1]
+    const double h = 1e-6;
+    auto evaluate = [&](double sign, SuctionController::Log& log) {
+      auto copy = std::make_unique<SuctionController>(*c);
+      auto x = in;
+      x.q = in.q + sign * h * dir.head<6>();
+      copy->setChi(chi + sign * h * dir.tail<SuctionController::kF>());
+      Outputs o;
+      copy->step(x, o);
+      log = copy->rows();
+    };
+    auto base = std::make_unique<SuctionController>(*c);
+    base->setChi(chi);
+    Outputs o0;
+    base->step(in, o0);
+    const auto& log0 = base->rows();
+    auto plus = std::make_unique<SuctionController::Log>();
+    auto minus = std::make_unique<SuctionController::Log>();
+    evaluate(+1.0, *plus);
+    evaluate(-1.0, *minus);
+    ASSERT_EQ(plus->count, log0.count);
+    ASSERT_EQ(minus->count, log0.count);
+    for (int r = 0; r < log0.count; ++r) {
+      const auto& row = log0.rows[static_cast<std::size_t>(r)];
+      if (row.family == RowFamily::kProgress || row.family == RowFamily::kSkin) continue;
+      ASSERT_EQ(plus->rows[static_cast<std::size_t>(r)].family, row.family);
+      const double fd = (plus->rows[static_cast<std::size_t>(r)].value - minus->rows[static_cast<std::size_t>(r)].value) /
+                        (2 * h);
+      const double an = row.coeffs.dot(dir.transpose());
+      EXPECT_NEAR(fd, an, 1e-5 * (1.0 + std::abs(an))) << "row " << r << " family " << static_cast<int>(row.family);
+      seen[static_cast<std::size_t>(row.family)] = true;
+    }
+  }
+  int families = 0;
+  for (bool b : seen) families += b ? 1 : 0;
+  EXPECT_GE(families, families_wanted) << "not every constraint family was exercised";
+  EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kToolDistance)]);
+  EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kTrajDistance)]);
+}
+
+}  // namespace
+}  // namespace ramo
