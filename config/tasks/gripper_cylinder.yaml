@@ -1,9 +1,8 @@
 # Use case A (paper sec. VI-A): a 2-finger gripper grasps a standing cylinder from the side.
-# Object and tool sections of the task (docs/task-format.md); the controller's sections
-# (hulls, weights, gains, profile) are added by their own loaders.
+# The whole task (docs/task-format.md): object, tool, robot, model, hulls, profile, gains.
 object:
   pose:
-    position: [0.60, 0.10, 0.05]   # m, world: centre of the cylinder's base
+    position: [0.625, 0.0, 0.15]   # m, world: centre of the cylinder's base (where it stood in the demos)
     rpy: [0.0, 0.0, 0.0]           # rad, Rz(yaw) Ry(pitch) Rx(roll)
   surface:
     type: cylinder_side            # g = (R cos u, R sin u, v): u angle from x_obj, v height
@@ -28,3 +27,42 @@ tool:
     phi_x: 0.0
     phi_z: 0.02
     theta_x: 0.0
+robot:
+  urdf: ../robots/ur10e.urdf
+  base: base_link
+  tip: flange
+  tool_offset:                     # task frame between the fingertips, 0.16 m out of the flange
+    position: [0.0, 0.0, 0.16]
+    rpy: [0.0, 0.0, 0.0]
+  joint_acceleration: 4.0          # rad/s^2, every joint (stops and the QP's acceleration bounds)
+model:
+  file: ../models/gripper.yaml     # learned by: ramo learn config/demos/gripper/*.csv
+  frame: object                    # the learned path moves with the object...
+  demonstrated_object_pose:        # ...relative to where the object stood in the demonstrations
+    position: [0.625, 0.0, 0.15]
+    rpy: [0.0, 0.0, 0.0]
+deformation:                       # H = 5 bumps of eq. (3), evenly spaced, neighbours meet at centres
+  overlap: 1.0
+hulls:
+  tool:                            # on the task frame; z_tf points towards the object
+    - {centre: [0.0, 0.0, -0.03], radius: 0.035}
+    - {centre: [0.0, 0.0, -0.09], radius: 0.045}
+    - {centre: [0.0, 0.0, -0.15], radius: 0.05}
+    - {centre: [0.0, 0.0, -0.21], radius: 0.05}
+  trajectory:                      # on the frames of the H instances of f(s, chi_traj)
+    - {centre: [0.0, 0.0, -0.03], radius: 0.035}
+    - {centre: [0.0, 0.0, -0.12], radius: 0.05}
+    - {centre: [0.0, 0.0, -0.21], radius: 0.05}
+distances:
+  threshold: 0.02                  # d_th of eq. (21)-(22), m
+  influence: 0.10                  # farther distances give no row, m
+profile:
+  v_max: 0.15                      # 1/s: about 7 s for the whole approach
+  a_max: 0.3                       # 1/s^2
+gains: {}                          # Table I of the paper; override any of k1..k6, w1..w6, k_tool, ...
+cycle:
+  period: 0.001                    # s
+monitors:
+  goal_position_tolerance: 0.001   # m
+  goal_orientation_tolerance: 0.01 # rad
+  stall_timeout: 3.0               # s

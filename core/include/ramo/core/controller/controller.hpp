@@ -93,8 +93,12 @@ struct ControllerConfig {
   std::array<double, static_cast<std::size_t>(D::kBumps)> instance_s{};  ///< s of the H instances
   int skin_count = 0;
   std::array<SkinCellConfig, static_cast<std::size_t>(D::kSkinCells)> skin{};
-  /// true: the learned model is expressed in the object frame at task start; false: world.
+  /// false: the learned model is in the world (robot base) frame. true: it moves with the
+  /// object: at task start the model frame is object_now * model_reference^-1, where
+  /// model_reference is the object pose (world) during the demonstrations (identity if the
+  /// demonstrations were recorded in the object frame).
   bool model_in_object_frame = false;
+  Pose model_reference;
   /// Keep a copy of every row of the last cycle (Controller::rows()); costs ~1 us.
   bool record_rows = false;
   /// Optional monotonic clock (ns) for the per-component timing in Outputs::timing; the

@@ -114,7 +114,7 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   const Pose tool0 = kin_.tool;
   orientation_.setStart(tool0.R);
   manifold::setInitialTaskFrame(manifold_, in.object.R, tool0.R);
-  model_frame_ = config_.model_in_object_frame ? in.object : Pose::identity();
+  model_frame_ = config_.model_in_object_frame ? in.object * config_.model_reference.inverse() : Pose::identity();
 
   chi_.setZero();
   // chi_am: preferred value, else the middle of finite bounds, else 0.

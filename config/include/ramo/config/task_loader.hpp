@@ -1,0 +1,184 @@
+#pragma once
+/// The whole task YAML (docs/task-format.md): robot, model, deformation, hulls,
+/// distances, profile, gains, monitors, skin, plus the object and tool sections of the
+/// allowable manifold (task_manifold_loader.hpp). Start-up code: allocates, throws
+/// ConfigError(file, line, what). Counts that must match the compiled deployment (joints,
+/// K and M of the model, H bumps, tool DOF, hull spheres, skin cells) are checked by
+/// toTask<D>() with a message naming the count that differs.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ramo/config/error.hpp"
+#include "ramo/config/model_loader.hpp"
+#include "ramo/config/task_manifold_loader.hpp"
+#include "ramo/config/urdf_loader.hpp"
+#include "ramo/core/controller/controller.hpp"
+
+namespace ramo::config {
+
+/// A sphere of a hull as written in the file.
+struct HullSphereDescription {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+};
+
+struct SkinCellDescription {
+  std::string link;  ///< URDF link the cell sits on
+  Pose offset;       ///< cell frame in the link frame; +z senses
+  double influence = 0.15;
+  double stop_distance = 0.05;
+  int line = 0;
+};
+
+/// The task file with every count still dynamic (what the file says).
+struct TaskDescription {
+  std::string file;
+  // robot
+  std::string urdf, base_link, tip_link;  ///< urdf resolved relative to the task file
+  Pose tool_offset;                       ///< task frame in the tip frame
+  std::vector<double> joint_acceleration; ///< rad/s^2, one per joint or one for all
+  int robot_line = 0;
+  // model
+  std::string model;                      ///< resolved path
+  bool model_in_object_frame = false;
+  Pose model_reference;                   ///< object pose during the demonstrations (frame: object)
+  int model_line = 0;
+  // deformation
+  std::vector<double> bump_centres, bump_widths;  ///< empty: evenly spaced
+  double bump_overlap = 1.0;
+  int deformation_line = 0;
+  // hulls
+  std::vector<HullSphereDescription> tool_hull, traj_hull;
+  std::vector<double> instances;          ///< empty: the bump centres
+  int hulls_line = 0, tool_hull_line = 0, traj_hull_line = 0, instances_line = 0;
+  // scalars
+  double dt = 0.001, d_th = 0.02, influence = 0.10;
+  TrapezoidParams profile{0.1, 0.1};
+  ConstraintGains gains;
+  double goal_position_tol = 1e-3, goal_orientation_tol = 0.01, stall_timeout = 2.0;
+  std::vector<SkinCellDescription> skin;
+  int skin_line = 0;
+  TaskManifoldDescription manifold;
+};
+
+/// Reads and validates the task file (values, ranges, keys); no compiled count is checked yet.
+[[nodiscard]] TaskDescription loadTaskDescription(const std::string& path);
+
+/// Everything a deployment needs to configure its Controller<D>.
+template <class D>
+struct Task {
+  TaskDescription description;
+  Chain<D::kJoints> chain;
+  typename Controller<D>::Model model;
+  typename Controller<D>::Deformation deformation;
+  typename Controller<D>::Manifold manifold;
+  Pose object_pose;
+  ControllerConfig<D> config;
+};
+
+/// Checks every count against D and builds the deployment's objects (the model and the
+/// URDF are loaded here). Throws ConfigError naming the count that differs.
+template <class D>
+[[nodiscard]] std::unique_ptr<Task<D>> toTask(const TaskDescription& d) {
+  auto t = std::make_unique<Task<D>>();
+  t->description = d;
+  auto count = [&](int line, const std::string& what, std::size_t got, int expected, const std::string& dims) {
+    if (static_cast<int>(got) != expected) {
+      throw ConfigError(d.file, line,
+                        what + ": the file has " + std::to_string(got) + ", the compiled deployment expects " +
+                            std::to_string(expected) + " (" + dims + ")");
+    }
+  };
+  auto atMost = [&](int line, const std::string& what, std::size_t got, int capacity, const std::string& dims) {
+    if (static_cast<int>(got) > capacity) {
+      throw ConfigError(d.file, line,
+                        what + ": the file has " + std::to_string(got) + ", the compiled deployment holds at most " +
+                            std::to_string(capacity) + " (" + dims + ")");
+    }
+  };
+  // Robot: the chain's joint count is checked by loadChain against D::kJoints.
+  t->chain = loadChain<D::kJoints>(d.urdf, d.base_link, d.tip_link);
+  t->chain.tool = d.tool_offset;
+  auto& c = t->config;
+  if (d.joint_acceleration.size() == 1) {
+    c.joint_acceleration.setConstant(d.joint_acceleration[0]);
+  } else {
+    count(d.robot_line, "robot.joint_acceleration entries", d.joint_acceleration.size(), D::kJoints, "Dims::kJoints");
+    for (int j = 0; j < D::kJoints; ++j) c.joint_acceleration[j] = d.joint_acceleration[static_cast<std::size_t>(j)];
+  }
+  // Model: K and M checked by loadMotionModel.
+  loadMotionModel<D::kSamples, D::kLatent>(d.model, t->model);
+  c.model_in_object_frame = d.model_in_object_frame;
+  c.model_reference = d.model_reference;
+  // Deformation.
+  if (d.bump_centres.empty()) {
+    t->deformation = traj::LocalDeformation<D::kBumps>::evenlySpaced(d.bump_overlap);
+  } else {
+    count(d.deformation_line, "deformation.centres", d.bump_centres.size(), D::kBumps, "Dims::kBumps, H");
+    count(d.deformation_line, "deformation.widths", d.bump_widths.size(), D::kBumps, "Dims::kBumps, H");
+    traj::BumpArray<D::kBumps> centres{}, widths{};
+    for (int h = 0; h < D::kBumps; ++h) {
+      centres[static_cast<std::size_t>(h)] = d.bump_centres[static_cast<std::size_t>(h)];
+      widths[static_cast<std::size_t>(h)] = d.bump_widths[static_cast<std::size_t>(h)];
+    }
+    if (t->deformation.configure(centres, widths) != traj::DeformationStatus::kOk) {
+      throw ConfigError(d.file, d.deformation_line, "deformation: widths must be > 0 and centres finite");
+    }
+  }
+  // Manifold: the tool DOF count is checked by toTaskManifold.
+  TaskManifold<D::kToolDofs> tm = toTaskManifold<D::kToolDofs>(d.manifold);
+  t->manifold = tm.manifold;
+  t->object_pose = tm.object_pose;
+  // Hulls.
+  atMost(d.tool_hull_line, "hulls.tool spheres", d.tool_hull.size(), D::kToolHullSpheres, "Dims::kToolHullSpheres");
+  atMost(d.traj_hull_line, "hulls.trajectory spheres", d.traj_hull.size(), D::kTrajHullSpheres,
+         "Dims::kTrajHullSpheres");
+  c.tool_hull.count = static_cast<int>(d.tool_hull.size());
+  for (std::size_t i = 0; i < d.tool_hull.size(); ++i) c.tool_hull.spheres[i] = {d.tool_hull[i].centre, d.tool_hull[i].radius};
+  c.traj_hull.count = static_cast<int>(d.traj_hull.size());
+  for (std::size_t i = 0; i < d.traj_hull.size(); ++i) c.traj_hull.spheres[i] = {d.traj_hull[i].centre, d.traj_hull[i].radius};
+  if (d.instances.empty()) {
+    for (int h = 0; h < D::kBumps; ++h) {
+      c.instance_s[static_cast<std::size_t>(h)] = t->deformation.centres()[static_cast<std::size_t>(h)];
+    }
+  } else {
+    count(d.instances_line, "hulls.instances", d.instances.size(), D::kBumps, "Dims::kBumps, H");
+    for (int h = 0; h < D::kBumps; ++h) c.instance_s[static_cast<std::size_t>(h)] = d.instances[static_cast<std::size_t>(h)];
+  }
+  // Skin.
+  atMost(d.skin_line, "skin cells", d.skin.size(), D::kSkinCells, "Dims::kSkinCells");
+  c.skin_count = static_cast<int>(d.skin.size());
+  for (std::size_t i = 0; i < d.skin.size(); ++i) {
+    const SkinCellDescription& s = d.skin[i];
+    const int link = findLink(t->chain, s.link);
+    if (link < 0) {
+      throw ConfigError(d.file, s.line, "skin cell on link '" + s.link + "', which is not between " + d.base_link +
+                                            " and " + d.tip_link + " in " + d.urdf);
+    }
+    const LinkDescription& ld = t->chain.description.links[static_cast<std::size_t>(link)];
+    c.skin[i].body = ld.body;
+    c.skin[i].offset = ld.offset * s.offset;
+    c.skin[i].influence = s.influence;
+    c.skin[i].stop_distance = s.stop_distance;
+  }
+  // Scalars.
+  c.gains = d.gains;
+  c.profile = d.profile;
+  c.dt = d.dt;
+  c.d_th = d.d_th;
+  c.influence = d.influence;
+  c.goal_position_tol = d.goal_position_tol;
+  c.goal_orientation_tol = d.goal_orientation_tol;
+  c.stall_timeout = d.stall_timeout;
+  return t;
+}
+
+/// loadTaskDescription() then toTask<D>().
+template <class D>
+[[nodiscard]] std::unique_ptr<Task<D>> loadTask(const std::string& path) {
+  return toTask<D>(loadTaskDescription(path));
+}
+
+}  // namespace ramo::config

@@ -1,0 +1,53 @@
+#pragma once
+/// Shared YAML reading for every loader of config/: typed access with file:line errors.
+/// Numbers may be written as plain decimals or as k*pi/m ("pi", "-pi/2", "3*pi/4").
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "ramo/config/error.hpp"
+#include "ramo/core/so3.hpp"
+
+namespace ramo::config {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// 1-based line of a node, 0 when unknown.
+[[nodiscard]] int lineOf(const YAML::Node& n);
+/// "a, b, c".
+[[nodiscard]] std::string join(const std::vector<std::string>& v);
+/// Parses "1.5", "pi", "-pi/2", "0.25*pi", "3*pi/4". False if it is not a number.
+[[nodiscard]] bool parseNumber(std::string s, double& out);
+/// Reads and parses a YAML file; a syntax error becomes ConfigError with its line.
+[[nodiscard]] YAML::Node loadYamlFile(const std::string& path);
+
+/// Typed accessors that throw ConfigError(file, line of the node, what).
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const;
+  /// map[key], which must exist and not be null.
+  [[nodiscard]] YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& where) const;
+  /// Every key of `map` is one of `keys`, none twice.
+  void allowKeys(const YAML::Node& map, const std::vector<std::string>& keys, const std::string& where) const;
+  [[nodiscard]] double number(const YAML::Node& n, const std::string& what) const;
+  [[nodiscard]] double positive(const YAML::Node& n, const std::string& what) const;
+  [[nodiscard]] double nonNegative(const YAML::Node& n, const std::string& what) const;
+  [[nodiscard]] int integer(const YAML::Node& n, const std::string& what) const;
+  [[nodiscard]] bool boolean(const YAML::Node& n, const std::string& what) const;
+  [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, std::size_t count, const std::string& what) const;
+  [[nodiscard]] std::string text(const YAML::Node& n, const std::string& what) const;
+  /// `rpy: [r, p, y]` (rad, URDF convention) or `quaternion: {w, x, y, z}`; identity if neither.
+  [[nodiscard]] Mat3 orientation(const YAML::Node& map, const std::string& where) const;
+  /// `{position: [x, y, z], rpy | quaternion}`.
+  [[nodiscard]] Pose pose(const YAML::Node& n, const std::string& where) const;
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace ramo::config

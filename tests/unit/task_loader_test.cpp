@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "../support/robots.hpp"
+#include "ramo/config/task_loader.hpp"
+
+namespace ramo {
+namespace {
+
+const std::string kSuction = test::sourcePath("config/tasks/suction_sphere.yaml");
+const std::string kGripper = test::sourcePath("config/tasks/gripper_cylinder.yaml");
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Writes `text` beside the shipped tasks (so relative paths resolve) and returns the path.
+std::string variant(const std::string& name, const std::string& text) {
+  const std::string p = test::sourcePath("build/test-tasks/" + name);
+  std::filesystem::create_directories(std::filesystem::path(p).parent_path());
+  std::string t = std::regex_replace(text, std::regex(R"(\.\./robots/)"), test::sourcePath("config/robots/"));
+  t = std::regex_replace(t, std::regex(R"(\.\./models/)"), test::sourcePath("config/models/"));
+  std::ofstream(p) << t;
+  return p;
+}
+
+template <class D>
+std::string errorOf(const std::string& path) {
+  try {
+    (void)config::loadTask<D>(path);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TaskLoader, ShippedSuctionTaskLoadsForSuctionDims) {
+  const auto t = config::loadTask<SuctionDims>(kSuction);
+  EXPECT_EQ(t->config.tool_hull.count, 4);
+  EXPECT_EQ(t->config.traj_hull.count, 3);
+  EXPECT_EQ(t->config.skin_count, 3);
+  EXPECT_DOUBLE_EQ(t->config.dt, 0.001);
+  EXPECT_DOUBLE_EQ(t->config.profile.v_max, 0.15);
+  EXPECT_DOUBLE_EQ(t->config.gains.w6, 10.0);  // Table I default
+  EXPECT_TRUE(t->config.model_in_object_frame);
+  EXPECT_NEAR(t->chain.tool.p.z(), 0.12, 1e-15);
+  EXPECT_EQ(t->config.skin[2].body, 6);  // wrist_3_link is moved by the last joint
+  // A controller configures from it.
+  auto c = std::make_unique<Controller<SuctionDims>>();
+  EXPECT_EQ(c->configure(t->chain, t->model, t->deformation, t->manifold, t->config), ControllerStatus::kOk);
+}
+
+TEST(TaskLoader, ShippedGripperTaskLoadsForGripperDims) {
+  const auto t = config::loadTask<GripperDims>(kGripper);
+  EXPECT_EQ(t->config.skin_count, 0);
+  EXPECT_NEAR(t->config.instance_s[2], 0.5, 1e-12);  // evenly spaced bump centres
+  auto c = std::make_unique<Controller<GripperDims>>();
+  EXPECT_EQ(c->configure(t->chain, t->model, t->deformation, t->manifold, t->config), ControllerStatus::kOk);
+}
+
+TEST(TaskLoader, WrongDeploymentNamesTheCountThatDiffers) {
+  const std::string e = errorOf<GripperDims>(kSuction);
+  EXPECT_NE(e.find("tool has 1 DOF"), std::string::npos) << e;
+  EXPECT_NE(e.find("expects 3"), std::string::npos) << e;
+  const std::string e7 = errorOf<Suction7Dims>(kSuction);
+  EXPECT_NE(e7.find("has 6 movable joints"), std::string::npos) << e7;
+}
+
+TEST(TaskLoader, TooManyHullSpheres) {
+  std::string t = slurp(kSuction);
+  t = std::regex_replace(t, std::regex(R"(  trajectory:\n)"),
+                         "  trajectory:\n    - {centre: [0.0, 0.0, -0.2], radius: 0.04}\n");
+  const std::string e = errorOf<SuctionDims>(variant("hull4.yaml", t));
+  EXPECT_NE(e.find("hulls.trajectory spheres: the file has 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("Dims::kTrajHullSpheres"), std::string::npos) << e;
+  EXPECT_NE(e.find("hull4.yaml:"), std::string::npos) << e;
+}
+
+TEST(TaskLoader, BadValuesGiveFileAndLine) {
+  const std::string base = slurp(kSuction);
+  struct Case {
+    std::string from, to, expect;
+  };
+  const Case cases[] = {
+      {"  v_max: 0.15", "  v_max: -1", "profile.v_max (1/s) must be > 0"},
+      {"  threshold: 0.015", "  threshold: fast", "distances.threshold (m) must be a number"},
+      {"cycle:\n  period: 0.001", "cycle:\n  period: 0.001\n  jitter: 3", "unknown key 'jitter' in cycle"},
+      {"  frame: object", "  frame: base", "model.frame must be 'world' or 'object'"},
+      {"{link: wrist_1_link,", "{link: no_such_link,", "skin cell on link 'no_such_link'"},
+      {"stop_distance: 0.05}\n  - {link: wrist_1_link", "stop_distance: 0.5}\n  - {link: wrist_1_link",
+       "stop_distance must be smaller than influence"},
+      {"  joint_acceleration: 4.0", "  joint_acceleration: [1, 2, 3]", "robot.joint_acceleration entries: the file has 3"},
+      {"radius: 0.025}", "radius: 0}", "radius must be > 0"},
+      {"profile:", "mystery: 1\nprofile:", "unknown key 'mystery' in the task file"},
+  };
+  for (const Case& c : cases) {
+    std::string t = base;
+    const auto at = t.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    t.replace(at, c.from.size(), c.to);
+    const std::string e = errorOf<SuctionDims>(variant("bad.yaml", t));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << e;
+    EXPECT_TRUE(std::regex_search(e, std::regex(R"(bad\.yaml:[0-9]+: )"))) << "no file:line in: " << e;
+  }
+}
+
+TEST(TaskLoader, MissingFilesAndSyntaxErrors) {
+  EXPECT_NE(errorOf<SuctionDims>("/nonexistent/task.yaml").find("cannot open"), std::string::npos);
+  const std::string e = errorOf<SuctionDims>(variant("syntax.yaml", "object: [1, 2\nrobot: {"));
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+  std::string t = slurp(kSuction);
+  t = std::regex_replace(t, std::regex(R"(\.\./models/bin\.yaml)"), "../models/none.yaml");
+  const std::string m = errorOf<SuctionDims>(variant("nomodel.yaml", t));
+  EXPECT_NE(m.find("none.yaml"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace ramo
