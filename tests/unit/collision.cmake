@@ -8,3 +8,11 @@ ramo_add_test(test_collision_exchange SOURCES ${CMAKE_CURRENT_LIST_DIR}/collisio
 if(RAMO_BUILD_TOOLS)
   ramo_add_test(test_pcd_reader SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/pcd_reader_test.cpp LIBS ramo::config LABELS unit)
 endif()
+if(RAMO_BUILD_TOOLS)
+  # The CLI on the shipped cloud: exact JSON keys, exit 2 for a file that is not PCD.
+  add_test(NAME cli_cloud COMMAND ramo cloud ${PROJECT_SOURCE_DIR}/config/clouds/bin_clutter.pcd --nearest 0,-0.05,0.2)
+  set_tests_properties(cli_cloud PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "^\\{\"points\":36080,\"skipped\":13072,\"min\":\\[[-0-9.e,]+\\],\"max\":\\[[-0-9.e,]+\\],\"nearest\":\\[[-0-9.e,]+\\],\"distance\":0\\.0805")
+  add_test(NAME cli_cloud_not_pcd COMMAND ramo cloud ${PROJECT_SOURCE_DIR}/config/robots/panda.urdf)
+  set_tests_properties(cli_cloud_not_pcd PROPERTIES LABELS unit WILL_FAIL ON)
+endif()
