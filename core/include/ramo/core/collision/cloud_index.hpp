@@ -3,8 +3,11 @@
 ///
 /// `CloudIndex<Capacity>` is an implicit, balanced k-d tree: the points are permuted in
 /// place with std::nth_element (median split on the widest side of the node's cell), the
-/// node ranges follow from index arithmetic, and only the split value and axis of every
-/// internal node are stored (no pointers). Storage for `Capacity` points is allocated once
+/// node ranges follow from index arithmetic (children of node i are 2i+1 and 2i+2, no
+/// pointers), and every node stores the tight bounding box of its points. A query visits
+/// the nearer child first and skips any node whose box is farther than the best point so
+/// far (initially the influence distance); tight boxes prune well on surface clouds,
+/// whose cells are mostly empty space. Storage for `Capacity` points is allocated once
 /// by the constructor; build() and every query then allocate nothing and never throw.
 ///
 /// `CloudIndexExchange<Capacity>` hands indexes from a builder thread to the control
@@ -37,10 +40,11 @@ class CloudIndex {
  public:
   static_assert(Capacity >= 1 && Capacity <= (1 << 26), "capacity out of range");
   static constexpr int kCapacity = Capacity;
-  static constexpr int kLeafSize = 8;  ///< at most this many points per leaf
+  static constexpr int kLeafSize = 16;  ///< at most this many points per leaf
 
   /// Allocates the storage (start-up only).
-  CloudIndex() : points_(std::make_unique<Vec3[]>(static_cast<std::size_t>(Capacity))) {}
+  CloudIndex()
+      : points_(std::make_unique<Vec3[]>(static_cast<std::size_t>(Capacity))), boxes_(std::make_unique<Box[]>(kMaxNodes)) {}
   CloudIndex(const CloudIndex&) = delete;
   CloudIndex& operator=(const CloudIndex&) = delete;
 
@@ -78,19 +82,29 @@ class CloudIndex {
     return d;
   }
   static constexpr int kMaxDepth = maxDepth();
-  static constexpr std::size_t kMaxNodes = (std::size_t{1} << kMaxDepth);  // >= internal nodes + 1
+  static constexpr std::size_t kMaxNodes = (std::size_t{2} << kMaxDepth) - 1;  // complete tree of depth kMaxDepth
 
+  struct Box {
+    Vec3 lo, hi;
+  };
   struct Best {
     double d2;
     int index;
   };
 
+  static double boxDistance2(const Box& b, const Vec3& q) {
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::max(std::max(b.lo[i] - q[i], q[i] - b.hi[i]), 0.0);
+      d2 += d * d;
+    }
+    return d2;
+  }
   void buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax);
-  void searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Vec3& off, double rd, Best& best) const;
+  void searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Best& best) const;
 
   std::unique_ptr<Vec3[]> points_;
-  std::array<double, kMaxNodes> split_{};
-  std::array<std::uint8_t, kMaxNodes> axis_{};
+  std::unique_ptr<Box[]> boxes_;  // per node, tight bounds of its points
   int size_ = 0;
   int skipped_ = 0;
   int depth_ = 0;
@@ -134,29 +148,39 @@ CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n) {
 
 template <int Capacity>
 void CloudIndex<Capacity>::buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax) {
-  if (depth == depth_) return;
+  Vec3* base = points_.get();
+  Box& box = boxes_[node];
+  if (depth == depth_) {
+    box.lo = base[lo];
+    box.hi = base[lo];
+    for (int i = lo + 1; i < hi; ++i) {
+      box.lo = box.lo.cwiseMin(base[i]);
+      box.hi = box.hi.cwiseMax(base[i]);
+    }
+    return;
+  }
   int axis = 0;
   const Vec3 ext = cmax - cmin;
   if (ext.y() > ext[axis]) axis = 1;
   if (ext.z() > ext[axis]) axis = 2;
   const int mid = lo + (hi - lo) / 2;
-  Vec3* base = points_.get();
   std::nth_element(base + lo, base + mid, base + hi,
                    [axis](const Vec3& a, const Vec3& b) { return a[axis] < b[axis]; });
   const double s = base[mid][axis];
-  split_[node] = s;
-  axis_[node] = static_cast<std::uint8_t>(axis);
   Vec3 lmax = cmax;
   lmax[axis] = s;
   Vec3 rmin = cmin;
   rmin[axis] = s;
   buildNode(2 * node + 1, depth + 1, lo, mid, cmin, lmax);
   buildNode(2 * node + 2, depth + 1, mid, hi, rmin, cmax);
+  const Box& l = boxes_[2 * node + 1];
+  const Box& r = boxes_[2 * node + 2];
+  box.lo = l.lo.cwiseMin(r.lo);
+  box.hi = l.hi.cwiseMax(r.hi);
 }
 
 template <int Capacity>
-void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Vec3& off,
-                                      double rd, Best& best) const {
+void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Best& best) const {
   if (depth == depth_) {
     const Vec3* p = points_.get();
     for (int i = lo; i < hi; ++i) {
@@ -170,43 +194,25 @@ void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int h
     }
     return;
   }
-  const int axis = axis_[node];
   const int mid = lo + (hi - lo) / 2;
-  const double diff = q[axis] - split_[node];
-  // Arya-Mount incremental distance: rd is the squared distance from q to the node's cell.
-  if (diff < 0.0) {
-    searchNode(2 * node + 1, depth + 1, lo, mid, q, off, rd, best);
-    const double old = off[axis];
-    const double rd2 = rd - old * old + diff * diff;
-    if (rd2 < best.d2) {
-      off[axis] = diff;
-      searchNode(2 * node + 2, depth + 1, mid, hi, q, off, rd2, best);
-      off[axis] = old;
-    }
+  const std::size_t l = 2 * node + 1, r = 2 * node + 2;
+  const double dl = boxDistance2(boxes_[l], q);
+  const double dr = boxDistance2(boxes_[r], q);
+  if (dl <= dr) {
+    if (dl < best.d2) searchNode(l, depth + 1, lo, mid, q, best);
+    if (dr < best.d2) searchNode(r, depth + 1, mid, hi, q, best);
   } else {
-    searchNode(2 * node + 2, depth + 1, mid, hi, q, off, rd, best);
-    const double old = off[axis];
-    const double rd2 = rd - old * old + diff * diff;
-    if (rd2 < best.d2) {
-      off[axis] = diff;
-      searchNode(2 * node + 1, depth + 1, lo, mid, q, off, rd2, best);
-      off[axis] = old;
-    }
+    if (dr < best.d2) searchNode(r, depth + 1, mid, hi, q, best);
+    if (dl < best.d2) searchNode(l, depth + 1, lo, mid, q, best);
   }
 }
 
 template <int Capacity>
 bool CloudIndex<Capacity>::nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const {
   if (size_ == 0 || !(max_dist > 0.0)) return false;
-  Vec3 off;
-  double rd = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    off[i] = c[i] < bmin_[i] ? c[i] - bmin_[i] : (c[i] > bmax_[i] ? c[i] - bmax_[i] : 0.0);
-    rd += off[i] * off[i];
-  }
   Best best{max_dist * max_dist, -1};
-  if (!(rd < best.d2)) return false;
-  searchNode(0, 0, 0, size_, c, off, rd, best);
+  if (!(boxDistance2(boxes_[0], c) < best.d2)) return false;
+  searchNode(0, 0, 0, size_, c, best);
   if (best.index < 0) return false;
   point = points_[static_cast<std::size_t>(best.index)];
   dist2 = best.d2;
