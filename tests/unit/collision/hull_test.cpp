@@ -116,5 +116,49 @@ TEST(SphereHull, TrajectoryRowMatchesFiniteDifferences) {
   }
 }
 
+TEST(SphereHull, CentreJacobianOfARotatingFrame) {
+  // Frame f(x): R = rotZ(x0) rotX(x1), p = (x0 x2, sin x1, x2^2); angular Jacobian
+  // columns: z for x0, rotZ(x0) x for x1, 0 for x2.
+  auto frame = [](const Eigen::Vector3d& x) {
+    return Pose{so3::rotZ(x[0]) * so3::rotX(x[1]), Vec3(x[0] * x[2], std::sin(x[1]), x[2] * x[2])};
+  };
+  const Vec3 offset(0.05, -0.02, 0.1);
+  const Eigen::Vector3d x(0.3, -0.4, 0.7);
+  Eigen::Matrix3d dp, dw, dc;
+  dp << x[2], 0, x[0], 0, std::cos(x[1]), 0, 0, 0, 2 * x[2];
+  dw.col(0) = Vec3::UnitZ();
+  dw.col(1) = so3::rotZ(x[0]) * Vec3::UnitX();
+  dw.col(2).setZero();
+  sphereCentreJacobian<3>(frame(x), offset, dp, dw, dc);
+  const double h = 1e-6;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    const Vec3 fd = (frame(xp) * offset - frame(xm) * offset) / (2 * h);
+    EXPECT_LT((fd - dc.col(k)).norm(), 1e-8) << "column " << k;
+  }
+}
+
+TEST(SphereHull, DistanceRateOfAMovingObstacle) {
+  Pose p0{so3::rotX(0.2), Vec3(0.3, 0.1, 0.0)};
+  const Vec3 v(0.1, -0.2, 0.05), w(0.3, 0.1, -0.4);
+  const WorldSphere s{Vec3(0.0, 0.0, 0.2), 0.03};
+  ConvexObstacle box = makeBoxObstacle(Vec3(0.1, 0.05, 0.08), p0);
+  Proximity pr;
+  ASSERT_TRUE(distance(s, box, 1.0, pr));
+  const double rate = distanceRateFromObstacleMotion(pr.gradient, pr.point, p0.p, v, w);
+  const double h = 1e-6;
+  auto at = [&](double t) {
+    ConvexObstacle b = box;
+    b.pose.R = so3::exp(w * t) * p0.R;
+    b.pose.p = p0.p + v * t;
+    Proximity q;
+    EXPECT_TRUE(distance(s, b, 1.0, q));
+    return q.distance;
+  };
+  EXPECT_NEAR((at(h) - at(-h)) / (2 * h), rate, 1e-6);
+}
+
 }  // namespace
 }  // namespace ramo::collision

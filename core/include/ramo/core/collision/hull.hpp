@@ -66,4 +66,23 @@ inline void distanceRow(const Vec3& grad, const Eigen::Matrix<double, 3, K>& dc_
   row.noalias() = grad.transpose() * dc_dx;
 }
 
+/// Jacobian dc/dx (3 x K) of the centre c = p + R * offset of a sphere fixed to a frame
+/// whose origin moves with dp/dx (3 x K) and whose orientation moves with the angular
+/// Jacobian dw/dx (3 x K, world frame: dR/dx_k = [w_k]x R): dc/dx = dp/dx - [R offset]x dw/dx.
+/// For a trajectory-hull sphere the frame is f(s, chi_traj) at one of the H instances.
+template <int K>
+inline void sphereCentreJacobian(const Pose& frame, const Vec3& offset, const Eigen::Matrix<double, 3, K>& dp_dx,
+                                 const Eigen::Matrix<double, 3, K>& dw_dx, Eigen::Matrix<double, 3, K>& dc_dx) {
+  dc_dx.noalias() = dp_dx - so3::hat(frame.R * offset) * dw_dx;
+}
+
+/// Time derivative of a distance caused by the obstacle moving (m/s): the obstacle frame
+/// (origin `origin`) moves with linear velocity v and angular velocity w (world frame), so
+/// its closest point p moves with v + w x (p - origin) and dd/dt = -grad . (v + w x (p - origin)).
+/// The d/dt term of a constraint row on a moving obstacle.
+[[nodiscard]] inline double distanceRateFromObstacleMotion(const Vec3& grad, const Vec3& point, const Vec3& origin,
+                                                           const Vec3& v, const Vec3& w) {
+  return -grad.dot(v + w.cross(point - origin));
+}
+
 }  // namespace ramo::collision
