@@ -105,6 +105,24 @@ void BM_Ramo_20Spheres50k(benchmark::State& st) {
 }
 BENCHMARK(BM_Ramo_20Spheres50k)->Unit(benchmark::kMicrosecond);
 
+// The same 20 spheres as independent query() calls (no warm start from the neighbour).
+void BM_Ramo_20SpheresSingle50k(benchmark::State& st) {
+  const auto& pts = binCloud();
+  auto idx = std::make_unique<Index>();
+  (void)idx->build(pts.data(), kPoints);
+  const auto& sets = sphereSets();
+  std::array<ramo::collision::Proximity, 20> out;
+  std::size_t k = 0;
+  long found = 0;
+  for (auto _ : st) {
+    const auto& s = sets[k++ & 63];
+    for (std::size_t i = 0; i < 20; ++i) found += idx->query(s[i], kInfluence, out[i]) ? 1 : 0;
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.counters["found_per_batch"] = benchmark::Counter(static_cast<double>(found) / static_cast<double>(st.iterations()));
+}
+BENCHMARK(BM_Ramo_20SpheresSingle50k)->Unit(benchmark::kMicrosecond);
+
 void BM_Nanoflann_20Spheres50k(benchmark::State& st) {
   const auto& pts = binCloud();
   ramo::test::NanoflannCloud cloud{&pts};

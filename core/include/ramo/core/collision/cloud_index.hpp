@@ -72,7 +72,9 @@ class CloudIndex {
   /// When c coincides with p (||c - p|| < 1e-12 m) the gradient is +z and `degenerate` is set.
   [[nodiscard]] bool query(const WorldSphere& s, double influence, Proximity& out) const;
 
-  /// query() for spheres[0..n); returns how many were found.
+  /// query() for spheres[0..n); returns how many were found. Hull spheres are usually
+  /// next to each other, so each search starts from the previous sphere's nearest point
+  /// as its bound (same results as query(), up to ties at exactly equal distance).
   int queryBatch(const WorldSphere* spheres, int n, double influence, Proximity* out) const;
 
  private:
@@ -100,6 +102,8 @@ class CloudIndex {
     }
     return d2;
   }
+  [[nodiscard]] int nearestIndex(const Vec3& c, double max_dist, int hint, double& dist2) const;
+  [[nodiscard]] bool sphereResult(const WorldSphere& s, int index, double d2, Proximity& out) const;
   void buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax);
   void searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Best& best) const;
 
@@ -208,22 +212,32 @@ void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int h
 }
 
 template <int Capacity>
-bool CloudIndex<Capacity>::nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const {
-  if (size_ == 0 || !(max_dist > 0.0)) return false;
+int CloudIndex<Capacity>::nearestIndex(const Vec3& c, double max_dist, int hint, double& dist2) const {
+  if (size_ == 0 || !(max_dist > 0.0)) return -1;
   Best best{max_dist * max_dist, -1};
-  if (!(boxDistance2(boxes_[0], c) < best.d2)) return false;
+  if (!(boxDistance2(boxes_[0], c) < best.d2)) return -1;
+  if (hint >= 0) {
+    const double h2 = (c - points_[static_cast<std::size_t>(hint)]).squaredNorm();
+    if (h2 < best.d2) best = Best{h2, hint};
+  }
   searchNode(0, 0, 0, size_, c, best);
-  if (best.index < 0) return false;
-  point = points_[static_cast<std::size_t>(best.index)];
   dist2 = best.d2;
+  return best.index;
+}
+
+template <int Capacity>
+bool CloudIndex<Capacity>::nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const {
+  const int i = nearestIndex(c, max_dist, -1, dist2);
+  if (i < 0) return false;
+  point = points_[static_cast<std::size_t>(i)];
   return true;
 }
 
 template <int Capacity>
-bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximity& out) const {
-  double d2 = 0.0;
-  out.found = nearest(s.centre, s.radius + influence, out.point, d2);
+bool CloudIndex<Capacity>::sphereResult(const WorldSphere& s, int index, double d2, Proximity& out) const {
+  out.found = index >= 0;
   if (!out.found) return false;
+  out.point = points_[static_cast<std::size_t>(index)];
   const double n = std::sqrt(d2);
   out.distance = n - s.radius;
   out.degenerate = !(n >= 1e-12);
@@ -232,9 +246,24 @@ bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximi
 }
 
 template <int Capacity>
+bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximity& out) const {
+  double d2 = 0.0;
+  const int i = nearestIndex(s.centre, s.radius + influence, -1, d2);
+  return sphereResult(s, i, d2, out);
+}
+
+template <int Capacity>
 int CloudIndex<Capacity>::queryBatch(const WorldSphere* spheres, int n, double influence, Proximity* out) const {
   int found = 0;
-  for (int i = 0; i < n; ++i) found += query(spheres[i], influence, out[i]) ? 1 : 0;
+  int hint = -1;
+  for (int k = 0; k < n; ++k) {
+    double d2 = 0.0;
+    const int i = nearestIndex(spheres[k].centre, spheres[k].radius + influence, hint, d2);
+    if (sphereResult(spheres[k], i, d2, out[k])) {
+      ++found;
+      hint = i;
+    }
+  }
   return found;
 }
 
