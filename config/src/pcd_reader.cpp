@@ -3,6 +3,8 @@
 // POINTS DATA (COUNT and VIEWPOINT optional), '#' comments.
 #include "ramo/config/pcd_reader.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -225,12 +227,14 @@ PointCloudData parsePcd(std::string_view bytes, const std::string& name) {
       *slot = static_cast<int>(i);
     }
   }
+  if (record > (std::size_t{1} << 20)) throw ConfigError(name, data_line, "a point record of " + std::to_string(record) + " bytes is larger than 1 MiB");
+  if (points > 1'000'000'000L) throw ConfigError(name, data_line, "POINTS " + std::to_string(points) + " is more than 10^9");
   if (ix < 0 || iy < 0 || iz < 0) throw ConfigError(name, data_line, "PCD fields lack x, y or z (this reader needs all three)");
   const Field& fx = fields[static_cast<std::size_t>(ix)];
   const Field& fy = fields[static_cast<std::size_t>(iy)];
   const Field& fz = fields[static_cast<std::size_t>(iz)];
   const auto n = static_cast<std::size_t>(points);
-  out.points.reserve(n);
+  out.points.reserve(std::min(n, bytes.size()));  // never more than the file can hold
 
   if (out.data == "ascii") {
     std::size_t read = 0;
@@ -278,6 +282,9 @@ PointCloudData parsePcd(std::string_view bytes, const std::string& name) {
     if (usize != n * record)
       throw ConfigError(name, data_line, "binary_compressed uncompressed size " + std::to_string(usize) + " but the header needs " +
                                              std::to_string(n * record));
+    if (usize > 256u * static_cast<std::size_t>(csize) + 64u)
+      throw ConfigError(name, data_line, "binary_compressed sizes are impossible for LZF (" + std::to_string(csize) + " -> " +
+                                             std::to_string(usize) + " bytes)");
     if (csize > avail - 8) throw ConfigError(name, data_line, "binary_compressed data is truncated (" + std::to_string(csize) + " bytes announced)");
     if (!allZero(raw + 8 + csize, avail - 8 - csize))
       throw ConfigError(name, data_line, "binary_compressed data has bytes after the compressed block (PCL pads only with zeros)");

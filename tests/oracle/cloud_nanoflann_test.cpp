@@ -29,7 +29,7 @@ void compare(const std::vector<Vec3>& pts, std::mt19937_64& rng, double lo, doub
     ASSERT_EQ(fn, fr) << "query " << k;
     if (!fn) continue;
     ++found;
-    EXPECT_EQ(dn, dr) << "query " << k;
+    EXPECT_NEAR(dn, dr, 1e-15) << "query " << k;  // bitwise equal unless FMA contraction (-march) differs
     EXPECT_EQ(pts[i], p) << "query " << k;
   }
   EXPECT_GT(found, queries / 10);

@@ -344,7 +344,15 @@ bool distance(const WorldSphere& s, const ConvexObstacle& o, double influence, P
   if (r < 0) {
     // The centre is inside the core: libccd MPR penetration (inflation >= 1 mm so the
     // ball has volume even for zero radius).
-    return distanceMpr(s, o, std::max(influence, 1e-3), out) && out.distance < influence;
+    if (distanceMpr(s, o, std::max(influence, 1e-3), out)) return out.distance < influence;
+    // MPR found no contact although GJK says the centre is inside (numerically on the
+    // surface): report the touching penetration rather than nothing.
+    out.found = true;
+    out.degenerate = true;
+    out.distance = -s.radius - m;
+    out.gradient = Vec3::UnitZ();
+    out.point = s.centre;
+    return true;
   }
   const Vec3 diff = s.centre - p;
   const double n = diff.norm();

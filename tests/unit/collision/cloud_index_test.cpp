@@ -45,7 +45,7 @@ void expectSameAsBrute(const Index& idx, const std::vector<Vec3>& pts, std::mt19
     const bool fk = idx.nearest(c, max_dist, pk, dk);
     ASSERT_EQ(fb, fk) << "query " << k;
     if (fb) {
-      EXPECT_EQ(db, dk) << "query " << k;
+      EXPECT_NEAR(db, dk, 1e-15) << "query " << k;  // FMA contraction (aarch64) may change the last bit
       EXPECT_EQ(pb, pk) << "query " << k;
     }
   }
@@ -85,7 +85,7 @@ TEST(CloudIndex, DegenerateCloudsDuplicatesAndPlanes) {
     Vec3 pb, pk;
     double db = 0, dk = 0;
     ASSERT_EQ(bruteNearest(grid, c, 1.0, pb, db), idx->nearest(c, 1.0, pk, dk));
-    EXPECT_EQ(db, dk);  // ties may pick another point at the same distance
+    EXPECT_NEAR(db, dk, 1e-15);  // ties may pick another point at the same distance
   }
 }
 

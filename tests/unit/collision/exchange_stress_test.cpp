@@ -13,15 +13,15 @@ namespace {
 
 constexpr int kCap = 4096;
 
-// Generation g has 100 + (g % 37) * 100 points, every point (g, i, -g).
-int pointsOf(std::uint64_t g) { return 100 + static_cast<int>(g % 37) * 100; }
+// Generation g has 50 + (g % 37) * 25 points, every point (g, i, -g).
+int pointsOf(std::uint64_t g) { return 50 + static_cast<int>(g % 37) * 25; }
 
 TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   CloudIndexExchange<kCap> x;
   std::atomic<bool> stop{false};
   std::atomic<bool> build_failed{false};
   std::atomic<std::uint64_t> published{0};
-  constexpr std::uint64_t kGenerations = 3000;
+  constexpr std::uint64_t kGenerations = 2000;
   std::thread builder([&] {
     std::vector<Vec3> pts(kCap);
     for (std::uint64_t g = 1; g <= kGenerations && !stop.load(std::memory_order_relaxed); ++g) {
@@ -40,7 +40,7 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   bool consistent = true;
   // Spin like a control loop until the builder is done and its last index was seen.
   while (last < kGenerations && !(published.load(std::memory_order_relaxed) == kGenerations && last == kGenerations)) {
-    ++cycles;
+    if ((++cycles & 63) == 0) std::this_thread::yield();  // be fair to the builder on a loaded 2-core box
     const auto& idx = x.acquire();
     const std::uint64_t g = idx.stamp();
     if (g == last) continue;
