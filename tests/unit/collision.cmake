@@ -2,9 +2,14 @@
 ramo_add_test(test_collision_cloud SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/cloud_index_test.cpp LIBS ramo::core LABELS unit)
 ramo_add_test(test_collision_convex SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/convex_test.cpp LIBS ramo::core LABELS unit)
 ramo_add_test(test_collision_hull SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/hull_test.cpp LIBS ramo::core LABELS unit)
-find_package(Threads REQUIRED)
-ramo_add_test(test_collision_exchange SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/exchange_stress_test.cpp
-  LIBS ramo::core Threads::Threads LABELS unit)
+# The hand-off stress test needs a second thread. Under qemu-aarch64 user mode on this
+# host even a trivial std::thread never runs (checked: create + join hangs), so the cross
+# build does not register it; run it natively on the target and under the tsan preset.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(Threads REQUIRED)
+  ramo_add_test(test_collision_exchange SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/exchange_stress_test.cpp
+    LIBS ramo::core Threads::Threads LABELS unit)
+endif()
 if(RAMO_BUILD_TOOLS)
   ramo_add_test(test_pcd_reader SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/pcd_reader_test.cpp LIBS ramo::config LABELS unit)
 endif()

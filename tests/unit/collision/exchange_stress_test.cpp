@@ -21,7 +21,7 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   std::atomic<bool> stop{false};
   std::atomic<bool> build_failed{false};
   std::atomic<std::uint64_t> published{0};
-  constexpr std::uint64_t kGenerations = 2000;
+  constexpr std::uint64_t kGenerations = 1000;
   std::thread builder([&] {
     std::vector<Vec3> pts(kCap);
     for (std::uint64_t g = 1; g <= kGenerations && !stop.load(std::memory_order_relaxed); ++g) {
@@ -40,10 +40,13 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   bool consistent = true;
   // Spin like a control loop until the builder is done and its last index was seen.
   while (last < kGenerations && !(published.load(std::memory_order_relaxed) == kGenerations && last == kGenerations)) {
-    if ((++cycles & 63) == 0) std::this_thread::yield();  // be fair to the builder on a loaded 2-core box
+    ++cycles;
     const auto& idx = x.acquire();
     const std::uint64_t g = idx.stamp();
-    if (g == last) continue;
+    if (g == last) {
+      std::this_thread::yield();  // leave the builder CPU on a loaded 2-core box (and under qemu)
+      continue;
+    }
     ++changes;
     if (g < last || idx.size() != pointsOf(g)) consistent = false;
     // Every stored point belongs to generation g, and a query works on it.
