@@ -4,6 +4,9 @@ if(RAMO_FUZZ AND RAMO_BUILD_TOOLS)
   target_link_libraries(fuzz_pcd PRIVATE ramo::config ramo::options)
   target_compile_options(fuzz_pcd PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_pcd PRIVATE -fsanitize=fuzzer)
-  add_test(NAME fuzz_pcd COMMAND fuzz_pcd -max_total_time=20 -rss_limit_mb=1024 ${CMAKE_CURRENT_LIST_DIR}/pcd_corpus)
+  # New inputs go to the first (build-tree) directory; the committed seeds stay untouched.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pcd_corpus_new)
+  add_test(NAME fuzz_pcd COMMAND fuzz_pcd -max_total_time=20 -rss_limit_mb=1024
+    ${CMAKE_CURRENT_BINARY_DIR}/pcd_corpus_new ${CMAKE_CURRENT_LIST_DIR}/pcd_corpus)
   set_tests_properties(fuzz_pcd PROPERTIES LABELS fuzz)
 endif()
