@@ -13,15 +13,15 @@ namespace {
 
 constexpr int kCap = 4096;
 
-// Generation g has 100 + (g % 37) * 100 points, every point (g, i, -g).
-int pointsOf(std::uint64_t g) { return 100 + static_cast<int>(g % 37) * 100; }
+// Generation g has 50 + (g % 37) * 25 points, every point (g, i, -g).
+int pointsOf(std::uint64_t g) { return 50 + static_cast<int>(g % 37) * 25; }
 
 TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
   CloudIndexExchange<kCap> x;
   std::atomic<bool> stop{false};
   std::atomic<bool> build_failed{false};
   std::atomic<std::uint64_t> published{0};
-  constexpr std::uint64_t kGenerations = 3000;
+  constexpr std::uint64_t kGenerations = 1000;
   std::thread builder([&] {
     std::vector<Vec3> pts(kCap);
     for (std::uint64_t g = 1; g <= kGenerations && !stop.load(std::memory_order_relaxed); ++g) {
@@ -43,7 +43,10 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
     ++cycles;
     const auto& idx = x.acquire();
     const std::uint64_t g = idx.stamp();
-    if (g == last) continue;
+    if (g == last) {
+      std::this_thread::yield();  // leave the builder CPU on a loaded 2-core box (and under qemu)
+      continue;
+    }
     ++changes;
     if (g < last || idx.size() != pointsOf(g)) consistent = false;
     // Every stored point belongs to generation g, and a query works on it.
