@@ -260,8 +260,10 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   const double tol = settings.feasibility_tol;
 
   // Data checks (NaN anywhere is invalid; a bound may be +-inf on the proper side only).
-  if (!p.H.topLeftCorner(n, n).allFinite() || !p.g.head(n).allFinite()) return QpStatus::kInvalidProblem;
-  if (m > 0 && !p.A.topLeftCorner(m, n).allFinite()) return QpStatus::kInvalidProblem;
+  // x * 0 is NaN exactly for non-finite x: one vectorised reduction per matrix.
+  const auto finite = [](const auto& M) { return !std::isnan((M.array() * 0.0).sum()); };
+  if (!finite(p.H.topLeftCorner(n, n)) || !finite(p.g.head(n))) return QpStatus::kInvalidProblem;
+  if (m > 0 && !finite(p.A.topLeftCorner(m, n))) return QpStatus::kInvalidProblem;
   bool contradictory = false;
   for (int j = 0; j < n; ++j) {
     const double lo = p.lb[j];
