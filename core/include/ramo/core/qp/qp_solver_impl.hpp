@@ -357,7 +357,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       status = QpStatus::kNotConvex;
       break;
     }
-    if (viol < best_viol) {
+    if (viol <= best_viol) {  // ties: the later iterate (more constraints hold exactly)
       best_viol = viol;
       best_x_.head(n) = x_.head(n);
     }

@@ -1,0 +1,328 @@
+// QpSolver: status codes, equalities, bounds, two-sided rows, degenerate and duplicated
+// rows, infeasible problems, the iteration cap, warm starts.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <memory>
+
+#include "ramo/core/qp/qp.hpp"
+#include "support/qp_kkt.hpp"
+#include "support/qp_sequence.hpp"
+
+namespace ramo {
+namespace {
+
+using qp::kInf;
+using qp::QpStatus;
+using P8 = qp::QpProblem<8, 16>;
+using S8 = qp::QpSolver<8, 16>;
+using X8 = qp::QpSolution<8, 16>;
+
+// min 1/2 |x - c|^2 over n variables, no constraints yet.
+P8 distanceProblem(std::initializer_list<double> c) {
+  P8 p;
+  const int n = static_cast<int>(c.size());
+  EXPECT_TRUE(p.resize(n, 0));
+  p.H.topLeftCorner(n, n).setIdentity();
+  int i = 0;
+  for (double v : c) p.g[i++] = -v;
+  return p;
+}
+
+void addRow(P8& p, std::initializer_list<double> a, double lo, double hi) {
+  const int i = p.m++;
+  p.A.row(i).setZero();
+  int j = 0;
+  for (double v : a) p.A(i, j++) = v;
+  p.lbA[i] = lo;
+  p.ubA[i] = hi;
+}
+
+void expectKkt(const P8& p, const X8& s, double tol = 1e-12) {
+  const test::KktResiduals r = test::kktResiduals(p, s);
+  EXPECT_LE(r.max(), tol) << "stationarity " << r.stationarity << " primal " << r.primal << " dual " << r.dual
+                          << " complementarity " << r.complementarity;
+}
+
+TEST(Qp, StatusStrings) {
+  EXPECT_STREQ(qp::toString(QpStatus::kOptimal), "optimal");
+  EXPECT_STREQ(qp::toString(QpStatus::kInfeasible), "infeasible");
+  EXPECT_STREQ(qp::toString(QpStatus::kIterationLimit), "iteration_limit");
+  EXPECT_STREQ(qp::toString(QpStatus::kNotConvex), "not_convex");
+  EXPECT_TRUE(qp::usable(QpStatus::kIterationLimit));
+  EXPECT_FALSE(qp::usable(QpStatus::kInfeasible));
+}
+
+TEST(Qp, UnconstrainedMinimumInZeroIterations) {
+  P8 p;
+  ASSERT_TRUE(p.resize(3, 0));
+  p.H.topLeftCorner(3, 3) << 4, 1, 0, 1, 3, 1, 0, 1, 2;
+  p.g.head(3) << 1, -2, 3;
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_EQ(x.iterations, 0);
+  const Eigen::Vector3d ref = -p.H.topLeftCorner(3, 3).llt().solve(p.g.head(3));
+  EXPECT_LE((x.x.head(3) - ref).norm(), 1e-13);
+  EXPECT_NEAR(x.objective, 0.5 * ref.dot(p.H.topLeftCorner(3, 3) * ref) + p.g.head(3).dot(ref), 1e-13);
+}
+
+TEST(Qp, BoundsAreClampsForSeparableProblems) {
+  P8 p = distanceProblem({2.0, -3.0, 0.5, 7.0});
+  p.lb.head(4) << -1, -1, -1, -kInf;
+  p.ub.head(4) << 1, 1, 1, 5;
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_DOUBLE_EQ(x.x[0], 1.0);
+  EXPECT_DOUBLE_EQ(x.x[1], -1.0);
+  EXPECT_DOUBLE_EQ(x.x[2], 0.5);
+  EXPECT_DOUBLE_EQ(x.x[3], 5.0);
+  EXPECT_NEAR(x.z[0], -1.0, 1e-14);  // H x + g = z: at the upper bound z <= 0
+  EXPECT_NEAR(x.z[1], 2.0, 1e-14);
+  EXPECT_EQ(x.z[2], 0.0);
+  EXPECT_EQ(x.active, 3);
+  expectKkt(p, x);
+}
+
+TEST(Qp, EqualityRowsAndEqualityBounds) {
+  P8 p = distanceProblem({0.0, 0.0, 0.0});
+  addRow(p, {1, 1, 0}, 1.0, 1.0);  // x0 + x1 = 1
+  p.lb[2] = p.ub[2] = 0.25;        // x2 = 0.25 as a bound
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0], 0.5, 1e-14);
+  EXPECT_NEAR(x.x[1], 0.5, 1e-14);
+  EXPECT_NEAR(x.x[2], 0.25, 1e-14);
+  EXPECT_NEAR(x.y[0], 0.5, 1e-14);
+  EXPECT_NEAR(x.z[2], 0.25, 1e-14);
+  expectKkt(p, x);
+  // An equality with a negative multiplier stays active (it is never dropped).
+  p.lbA[0] = p.ubA[0] = -1.0;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0], -0.5, 1e-14);
+  EXPECT_NEAR(x.y[0], -0.5, 1e-14);
+}
+
+TEST(Qp, TwoSidedRowIsOneRowActiveOnEitherSide) {
+  P8 p = distanceProblem({3.0, 3.0});
+  addRow(p, {1, 1}, -1.0, 2.0);
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0] + x.x[1], 2.0, 1e-14);
+  EXPECT_LT(x.y[0], 0.0);  // upper side
+  expectKkt(p, x);
+  p.g.head(2) << 3.0, 3.0;  // pull to (-3, -3)
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0] + x.x[1], -1.0, 1e-14);
+  EXPECT_GT(x.y[0], 0.0);  // lower side
+  expectKkt(p, x);
+  // No bound on either side: the row is ignored.
+  p.lbA[0] = -kInf;
+  p.ubA[0] = kInf;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0], -3.0, 1e-14);
+}
+
+TEST(Qp, DuplicatedAndScaledRowsGiveTheSameAnswer) {
+  P8 p = distanceProblem({2.0, 1.0, -1.0});
+  addRow(p, {1, 1, 1}, -kInf, 1.0);
+  addRow(p, {1, -1, 0}, 0.5, kInf);
+  S8 s;
+  X8 ref;
+  ASSERT_EQ(s.solve(p, ref), QpStatus::kOptimal);
+  addRow(p, {1, 1, 1}, -kInf, 1.0);    // exact duplicate
+  addRow(p, {2, 2, 2}, -kInf, 2.0);    // scaled duplicate
+  addRow(p, {1, -1, 0}, 0.5, kInf);    // duplicate of the other
+  addRow(p, {0, 2, 1}, -kInf, 0.5);    // row 0 minus row 1: implied, active at the optimum
+  for (bool warm : {false, true}) {
+    s.settings.warm_start = warm;
+    X8 x;
+    ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+    EXPECT_LE((x.x.head(3) - ref.x.head(3)).norm(), 1e-13);
+    expectKkt(p, x);
+    EXPECT_LE(x.iterations, 6);
+  }
+  // Duplicated equalities, consistent: fine; inconsistent: infeasible.
+  P8 e = distanceProblem({1.0, 2.0});
+  addRow(e, {1, 1}, 1.0, 1.0);
+  addRow(e, {2, 2}, 2.0, 2.0);
+  X8 x;
+  ASSERT_EQ(s.solve(e, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0], 0.0, 1e-14);
+  EXPECT_NEAR(x.x[1], 1.0, 1e-14);
+  expectKkt(e, x);
+  e.lbA[1] = e.ubA[1] = 2.5;
+  EXPECT_EQ(s.solve(e, x), QpStatus::kInfeasible);
+}
+
+TEST(Qp, DegenerateVertexDoesNotCycle) {
+  // Eight constraints through the origin in 2-D, the objective pulls into the corner.
+  P8 p = distanceProblem({-1.0, -2.0});
+  for (int k = 0; k < 8; ++k) {
+    const double a = 0.2 + 0.15 * k;
+    addRow(p, {std::cos(a), std::sin(a)}, 0.0, kInf);
+  }
+  p.lb.head(2).setZero();
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_LE(x.x.head(2).norm(), 1e-14);
+  EXPECT_LE(x.iterations, 10);
+  expectKkt(p, x);
+  // Again, warm-started from its own active set.
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_LE(x.x.head(2).norm(), 1e-14);
+  expectKkt(p, x);
+}
+
+TEST(Qp, ZeroRows) {
+  P8 p = distanceProblem({1.0});
+  addRow(p, {0.0}, -1.0, 1.0);  // 0 in [-1, 1]: always holds
+  S8 s;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_NEAR(x.x[0], 1.0, 1e-15);
+  p.lbA[0] = 0.5;  // 0 >= 0.5: never holds
+  EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+}
+
+TEST(Qp, InfeasibleProblems) {
+  S8 s;
+  X8 x;
+  {
+    P8 p = distanceProblem({0.0, 0.0});
+    addRow(p, {1, 1}, 2.0, kInf);
+    addRow(p, {1, 1}, -kInf, 1.0);
+    EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+  }
+  {
+    P8 p = distanceProblem({0.0, 0.0});
+    p.ub.head(2).setZero();
+    addRow(p, {1, 1}, 1.0, kInf);  // x, y <= 0 but x + y >= 1
+    EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+  }
+  {
+    P8 p = distanceProblem({0.0});
+    p.lb[0] = 1.0;
+    p.ub[0] = 0.0;
+    EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+  }
+  {
+    P8 p = distanceProblem({0.0, 0.0, 0.0});
+    addRow(p, {1, 0, 0}, 1.0, 1.0);
+    addRow(p, {0, 1, 0}, 1.0, 1.0);
+    addRow(p, {1, 1, 0}, 3.0, 3.0);  // dependent and inconsistent equalities
+    EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+  }
+  {
+    P8 p = distanceProblem({0.0, 0.0, 0.0});
+    addRow(p, {1, 1, 1}, 1.0, kInf);
+    addRow(p, {-1, 0, 0}, 0.0, kInf);
+    addRow(p, {0, -1, 0}, 0.0, kInf);
+    addRow(p, {0, 0, -1}, 0.0, kInf);  // x >= 0 ... written as -x >= 0, i.e. x <= 0, and sum >= 1
+    EXPECT_EQ(s.solve(p, x), QpStatus::kInfeasible);
+  }
+  // A solve after an infeasible one starts cold and is fine.
+  P8 ok = distanceProblem({1.0});
+  ASSERT_EQ(s.solve(ok, x), QpStatus::kOptimal);
+}
+
+TEST(Qp, NotConvexAndInvalidProblems) {
+  S8 s;
+  X8 x;
+  P8 p = distanceProblem({1.0, 1.0});
+  p.H(1, 1) = -1.0;
+  p.H(0, 1) = p.H(1, 0) = 0.0;
+  EXPECT_EQ(s.solve(p, x), QpStatus::kNotConvex);
+  p.H(1, 1) = 0.0;  // positive semidefinite is not enough
+  EXPECT_EQ(s.solve(p, x), QpStatus::kNotConvex);
+  p.H(1, 1) = 1.0;
+  p.g[0] = std::nan("");
+  EXPECT_EQ(s.solve(p, x), QpStatus::kInvalidProblem);
+  p.g[0] = 0.0;
+  p.lb[0] = kInf;
+  EXPECT_EQ(s.solve(p, x), QpStatus::kInvalidProblem);
+  p.lb[0] = -kInf;
+  p.n = 9;
+  EXPECT_EQ(s.solve(p, x), QpStatus::kInvalidProblem);
+  p.n = 2;
+  p.m = 17;
+  EXPECT_EQ(s.solve(p, x), QpStatus::kInvalidProblem);
+  p.m = 0;
+  EXPECT_EQ(s.solve(p, x), QpStatus::kOptimal);
+}
+
+TEST(Qp, IterationCapReturnsTheBestIterate) {
+  P8 p = distanceProblem({3.0, 3.0, 3.0, 3.0});
+  for (int j = 0; j < 4; ++j) addRow(p, {j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0, j == 3 ? 1.0 : 0.0}, -kInf, 1.0);
+  S8 s;
+  s.settings.warm_start = false;
+  X8 full;
+  ASSERT_EQ(s.solve(p, full), QpStatus::kOptimal);
+  EXPECT_EQ(full.iterations, 4);
+  s.settings.max_iterations = 2;
+  X8 x;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kIterationLimit);
+  EXPECT_EQ(x.iterations, 2);
+  EXPECT_FALSE(x.feasible);
+  EXPECT_GT(x.max_violation, 0.0);
+  EXPECT_NEAR(x.x[0] + x.x[1] + x.x[2] + x.x[3], 2.0 + 6.0, 1e-13);  // two rows added, two not yet
+  // A cap of zero on a problem whose unconstrained minimum is feasible: optimal.
+  s.settings.max_iterations = 0;
+  P8 easy = distanceProblem({0.5});
+  easy.ub[0] = 1.0;
+  ASSERT_EQ(s.solve(easy, x), QpStatus::kOptimal);
+  // With a warm start the same capped problem is solved within the cap.
+  s.settings.max_iterations = 1;
+  s.settings.warm_start = true;
+  ASSERT_EQ(s.solve(p, full), QpStatus::kIterationLimit);  // cold: nothing remembered yet
+  s.settings.max_iterations = 100;
+  ASSERT_EQ(s.solve(p, full), QpStatus::kOptimal);
+  s.settings.max_iterations = 1;
+  ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
+  EXPECT_EQ(x.iterations, 0);
+  EXPECT_EQ(x.warm_kept, 4);
+}
+
+TEST(Qp, WarmStartNeverChangesTheAnswer) {
+  using Problem = qp::QpProblem<40, 64>;
+  std::mt19937_64 rng(11);
+  test::ControllerScene scene(rng);
+  auto b = std::make_unique<qp::QpBuilder<40, 64>>();
+  auto p = std::make_unique<Problem>();
+  auto warm = std::make_unique<qp::QpSolver<40, 64>>();
+  auto cold = std::make_unique<qp::QpSolver<40, 64>>();
+  cold->settings.warm_start = false;
+  warm->settings.max_iterations = cold->settings.max_iterations = 500;
+  qp::QpSolution<40, 64> xw, xc;
+  int warm_iters = 0, cold_iters = 0;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(scene.build(*b, *p));
+    ASSERT_EQ(warm->solve(*p, xw), QpStatus::kOptimal);
+    ASSERT_EQ(cold->solve(*p, xc), QpStatus::kOptimal);
+    ASSERT_LE((xw.x.head(p->n) - xc.x.head(p->n)).lpNorm<Eigen::Infinity>(), 1e-9) << k;
+    ASSERT_NEAR(xw.objective, xc.objective, 1e-9 * (1.0 + std::abs(xc.objective)));
+    warm_iters += xw.iterations;
+    cold_iters += xc.iterations;
+    // Every 50 cycles a jump (a new obstacle): the stale active set must not matter.
+    scene.step(rng, k % 50 == 49 ? 0.3 : 2e-3);
+  }
+  EXPECT_LT(warm_iters * 5, cold_iters);  // and it is what makes the warm start worth it
+  // Changing sizes between solves: remembered constraints beyond the new sizes are ignored.
+  auto small = std::make_unique<Problem>();
+  ASSERT_TRUE(small->resize(3, 1));
+  small->H.topLeftCorner(3, 3).setIdentity();
+  small->g.head(3) << -5, -5, -5;
+  small->ub.head(3).setOnes();
+  small->A.row(0).head(3) << 1, 1, 1;
+  small->ubA[0] = 2.0;
+  ASSERT_EQ(warm->solve(*small, xw), QpStatus::kOptimal);
+  ASSERT_EQ(cold->solve(*small, xc), QpStatus::kOptimal);
+  EXPECT_LE((xw.x.head(3) - xc.x.head(3)).norm(), 1e-14);
+}
+
+}  // namespace
+}  // namespace ramo
