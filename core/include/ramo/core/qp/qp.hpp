@@ -158,9 +158,7 @@ class QpSolver {
 
   MatN L_, J_, R_;
   VecN x_, d_, z_, r_, u_, w_, best_x_;
-  VecM ax_, row_norm_, row_pick_;
-  VecN bound_pick_;
-  Eigen::Matrix<double, MMax, NMax, (NMax > 1 ? Eigen::RowMajor : Eigen::ColMajor)> abar_;
+  VecM ax_, row_norm_;
   Eigen::Matrix<int, NMax, 1> active_;               // constraint ids (bound j -> j, row i -> n + i)
   Eigen::Matrix<std::int8_t, kCMax, 1> state_;     // kInactive / kLower / kUpper / kEquality
   Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i

@@ -170,8 +170,8 @@ int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign
     const double scaled = v / (1.0 + std::abs(s > 0 ? p.lb[j] : p.ub[j]));
     if (scaled > worst) worst = scaled;
     if (st != kInactive) continue;
-    if (scaled > tol && v * bound_pick_[j] > best_v) {
-      best_v = v * bound_pick_[j];
+    if (scaled > tol && v > best_v) {
+      best_v = v;
       best = j;
       sign = s;
     }
@@ -195,8 +195,8 @@ int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign
     const double scaled = v / (1.0 + std::abs(s > 0 ? p.lbA[i] : p.ubA[i]) / rn);
     if (scaled > worst) worst = scaled;
     if (state_[n + i] != kInactive) continue;
-    if (scaled > tol && v * row_pick_[i] > best_v) {
-      best_v = v * row_pick_[i];
+    if (scaled > tol && v > best_v) {
+      best_v = v;
       best = n + i;
       sign = s;
     }
@@ -288,7 +288,6 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   if (!factor(p)) return QpStatus::kNotConvex;
   int iter = 0;
 
-
   // Equalities first (never dropped), then the remembered active set.
   bool skipped_equality = false;
   for (int c = 0; c < n + m; ++c) {
@@ -346,20 +345,6 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     if (state_[active_[k]] != kEquality) ++sol.warm_kept;
   }
 
-  // Which violated constraint enters: cold, the largest violation in the metric of H^-1,
-  // (b - n'x) / |L^-1 n| (fewer iterations; costs one m x n triangular product); warm,
-  // the few remaining ones by (b - n'x) / |n|.
-  if (sol.warm_kept == 0) {
-    for (int j = 0; j < n; ++j) bound_pick_[j] = 1.0 / J_.row(j).head(n).norm();
-    if (m > 0) {
-      abar_.topLeftCorner(m, n).noalias() =
-          p.A.topLeftCorner(m, n) * J_.topLeftCorner(n, n).template triangularView<Eigen::Upper>();
-      for (int i = 0; i < m; ++i) row_pick_[i] = row_norm_[i] > 0.0 ? row_norm_[i] / abar_.row(i).head(n).norm() : 0.0;
-    }
-  } else {
-    bound_pick_.head(n).setOnes();
-    row_pick_.head(m).setOnes();
-  }
   double best_viol = kInf;
   best_x_.head(n) = x_.head(n);
   QpStatus status = QpStatus::kOptimal;
