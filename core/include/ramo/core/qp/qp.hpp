@@ -6,7 +6,7 @@
 /// MMax general rows); the run-time sizes n <= NMax, m <= MMax. `QpSolver::solve` never
 /// allocates, throws or blocks. See docs/qp.md for the algorithm and the measured figures.
 ///
-/// Explicitly instantiated capacities (core/src/qp/qp_solver.cpp): <8, 16>, <40, 64>,
+/// Explicitly instantiated capacities (core/src/qp/qp_solver_*.cpp): <8, 16>, <40, 64>,
 /// <64, 128>. Another capacity: include "ramo/core/qp/qp_solver_impl.hpp" in one .cpp and
 /// instantiate `template class ramo::qp::QpSolver<N, M>;` there.
 

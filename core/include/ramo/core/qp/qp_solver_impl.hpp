@@ -1,6 +1,6 @@
 #pragma once
 // Definitions of QpSolver<NMax, MMax>; include in exactly one .cpp per capacity and
-// instantiate there (qp_solver.cpp does <8,16>, <40,64>, <64,128>).
+// instantiate there (core/src/qp/qp_solver_<N>.cpp do <8,16>, <40,64>, <64,128>).
 //
 // Goldfarb & Idnani, "A numerically stable dual method for solving strictly convex
 // quadratic programs", Math. Programming 27 (1983). Notation: constraint c with sign s

@@ -1,5 +1,5 @@
-// Explicit instantiations of the QP solver (qp_solver_impl.hpp) for the shipped capacities.
-#include "ramo/core/qp/qp_solver_impl.hpp"
+// Names of the QP status codes (the CLI prints them).
+#include "ramo/core/qp/qp.hpp"
 
 namespace ramo::qp {
 
@@ -13,9 +13,5 @@ const char* toString(QpStatus s) {
   }
   return "unknown";
 }
-
-template class QpSolver<8, 16>;
-template class QpSolver<40, 64>;
-template class QpSolver<64, 128>;
 
 }  // namespace ramo::qp
