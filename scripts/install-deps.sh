@@ -11,7 +11,7 @@ host_pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev libnanoflann-dev
-  can-utils clang libclang-rt-14-dev
+  can-utils python3 python3-can clang libclang-rt-14-dev
 )
 cross_pkgs=(
   g++-aarch64-linux-gnu qemu-user

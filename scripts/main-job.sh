@@ -1,12 +1,25 @@
 #!/usr/bin/env bash
-# The main job of `make sim`: the most end-to-end thing ramo does today. Until the host
-# simulator exists (issue 10) it runs the kinematics of both shipped robots through the
-# `ramo` CLI; each later capability adds its step here.
+# The main job of `make sim`: the most end-to-end chain ramo runs today. Until the host
+# simulator lands (issue 10, scenario B) it walks the bin-picking use case through the
+# `ramo` CLI: kinematics of the arm, learning the approach from the shipped
+# demonstrations, the allowable manifold of the suction task, the point cloud the
+# controller sees, and a recorded CiA 402 enable sequence decoded.
 set -euo pipefail
 BUILD=${1:-build/release}
-RAMO="$BUILD/host-sim/ramo"
 cd "$(dirname "$0")/.."
+RAMO="$BUILD/host-sim/ramo"
+OUT=${RAMO_OUT:-out/main-job}
+mkdir -p "$OUT"
 echo "== ramo fk: UR10e at a reach pose"
 "$RAMO" fk --urdf config/robots/ur10e.urdf --base base_link --tip flange --q 0,-1.2,1.4,-1.8,-1.57,0
-echo "== ramo fk: Panda at its ready pose"
-"$RAMO" fk --urdf config/robots/panda.urdf --base panda_link0 --tip panda_link8 --q 0,-0.785,0,-2.356,0,1.571,0.785
+echo "== ramo learn: the vertical bin entry of use case B (5 demonstrations)"
+"$RAMO" learn config/demos/bin/*.csv -o "$OUT/bin.yaml" --samples 100 --latent 4
+echo "== ramo manifold: 5 goal poses on the sphere of config/tasks/suction_sphere.yaml"
+"$RAMO" manifold config/tasks/suction_sphere.yaml --samples 5
+echo
+echo "== ramo cloud: the bin as the perception pipeline delivers it"
+"$RAMO" cloud config/clouds/bin_clutter.pcd --nearest 0.5,0.0,0.3
+echo "== ramo replay: a recorded enable sequence of the 6 drives (first lines)"
+"$RAMO" replay tests/data/enable_sequence.log --bus config/buses/ur10e_3bus.yaml --decode > "$OUT/replay.txt"
+head -n 12 "$OUT/replay.txt"
+echo "== main job done; the learned model is in $OUT/bin.yaml"
