@@ -1,0 +1,158 @@
+#pragma once
+/// The firmware application (issue 9): supervisor + deterministic cycle executor on the
+/// CAN buses of bus.yaml, around Controller<D>. host-sim and the tests run this same code
+/// against simulated drives (SimPlant) on a SimulatedClock; the target runs it with
+/// SocketCanBus and MonotonicClock.
+///
+/// One cycle (cycle()):
+///   advance every bus's clock, drain every bus into its drives (and the skin decoder)
+///   -> update the drives (timeouts, faults) -> joint and skin states -> supervisor
+///   (Controller::start / step, hold, safe stop) -> rate-limited position targets
+///   -> RPDO1 of every drive + SYNC on every bus with drives.
+/// The executor (runCycle()/run()) sleeps until the next deadline of its Clock, accounts
+/// lateness and compute time (CycleStats) and trips the watchdog.
+///
+/// Construction allocates; cycle() and runCycle() never allocate, throw or block (except
+/// the clock's sleep).
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ramo/config/bus_loader.hpp"
+#include "ramo/config/task_loader.hpp"
+#include "ramo/core/controller/controller.hpp"
+#include "ramo/firmware/clock.hpp"
+#include "ramo/firmware/cycle_stats.hpp"
+#include "ramo/firmware/perception.hpp"
+#include "ramo/firmware/supervisor.hpp"
+#include "ramo/hal/cia402.hpp"
+#include "ramo/hal/skin.hpp"
+
+namespace ramo::firmware {
+
+struct FirmwareOptions {
+  double perception_max_age_s = 0.0;  ///< > 0: perception older than this is stale -> hold (0: static perception)
+  double hold_timeout_s = 2.0;        ///< stale perception for longer than this -> safe stop
+  double watchdog_s = 0.005;          ///< wake-up later than this -> safe stop (0: off)
+  int quick_stop_cycles = 10;         ///< cycles of CiA 402 quick stop after standstill, before disable
+  int disable_timeout_cycles = 200;   ///< give up waiting for the drives to report disabled
+  bool start_when_ready = true;       ///< Ready -> Approach as soon as perception is fresh
+  /// SIGINT/SIGTERM flag (signals.hpp); set -> safe stop and a clean exit. May be null.
+  const std::atomic<bool>* stop_flag = nullptr;
+  /// Print the cycle statistics to stderr between cycles when set (SIGUSR1); cleared after. May be null.
+  std::atomic<bool>* report_flag = nullptr;
+};
+
+/// Called by the executor after every cycle (host-sim: the plant's step). Must not allocate.
+class CycleHook {
+ public:
+  virtual ~CycleHook() = default;
+  virtual void afterCycle(std::uint64_t cycle) = 0;
+};
+
+template <class D>
+class Application {
+ public:
+  static constexpr int kJ = D::kJoints;
+  using VecJ = Eigen::Matrix<double, kJ, 1>;
+  using Ctl = Controller<D>;
+  using Perception = PerceptionHandoff<D::kCloudCapacity>;
+
+  /// `buses[i]` is the transport of `bus.buses[i]` (not owned; must outlive the
+  /// application). Checks the URDF joint names against the bus's joints and configures
+  /// the controller; throws config::ConfigError on a mismatch (start-up).
+  Application(std::unique_ptr<config::Task<D>> task, const config::BusConfig& bus, std::vector<hal::CanBus*> buses,
+              const FirmwareOptions& options = {});
+  Application(const Application&) = delete;
+  Application& operator=(const Application&) = delete;
+
+  /// One cycle at cycle-clock time `now_ns`; `lateness_ns` is how late the wake-up was
+  /// (watchdog). Allocation-free.
+  void cycle(std::int64_t now_ns, std::int64_t lateness_ns = 0);
+
+  /// Sleeps until the next deadline on `clock`, runs one cycle, accounts it, then calls
+  /// the hook. The first call starts the schedule at clock.nowNs(). Allocation-free.
+  void runCycle(Clock& clock, CycleHook* hook = nullptr);
+  /// runCycle() until kStopped (or kDone with `stop_when_done`) or `max_cycles` (0: no
+  /// limit). Returns the cycles run.
+  std::uint64_t run(Clock& clock, std::uint64_t max_cycles = 0, CycleHook* hook = nullptr, bool stop_when_done = false);
+
+  /// Requests a safe stop (the same path as a signal).
+  void requestStop() { stop_requested_ = true; }
+
+  [[nodiscard]] SupervisorState state() const { return state_; }
+  [[nodiscard]] std::uint32_t faults() const { return faults_; }
+  [[nodiscard]] const CycleStats& stats() const { return stats_; }
+  [[nodiscard]] std::uint64_t cycles() const { return cycle_; }
+  [[nodiscard]] double period() const { return dt_; }
+  /// Position targets sent this cycle (rad, per URDF joint) and their rate (rad/s).
+  [[nodiscard]] const VecJ& targets() const { return target_; }
+  [[nodiscard]] const VecJ& targetVelocity() const { return target_v_; }
+  /// Measured joint positions and velocities of this cycle.
+  [[nodiscard]] const VecJ& measuredPositions() const { return q_; }
+  /// True while targets come from the rate limiter (Ready .. QuickStop); before that the
+  /// drivers send the actual position.
+  [[nodiscard]] bool commanding() const { return commanding_; }
+  [[nodiscard]] const typename Ctl::Outputs& controllerOutputs() const { return out_; }
+  [[nodiscard]] Ctl& controller() { return *ctl_; }
+  [[nodiscard]] Perception& perception() { return *perception_; }
+  [[nodiscard]] const config::Task<D>& task() const { return *task_; }
+  [[nodiscard]] const VecJ& velocityLimit() const { return v_max_; }
+  [[nodiscard]] const VecJ& accelerationLimit() const { return a_max_; }
+  /// The driver of URDF joint j.
+  [[nodiscard]] const hal::Cia402Drive& drive(int j) const;
+  [[nodiscard]] std::size_t busCount() const { return buses_.size(); }
+  /// Cycles spent in each state so far.
+  [[nodiscard]] std::uint64_t cyclesIn(SupervisorState s) const { return state_cycles_[static_cast<std::size_t>(s)]; }
+
+ private:
+  struct JointMap {
+    std::size_t bus = 0, drive = 0;
+  };
+  void enter(SupervisorState s);
+  void safeStop(std::uint32_t reason);
+  std::uint32_t driveFaults();
+  void rateLimit(const VecJ& v_wanted);
+
+  std::unique_ptr<config::Task<D>> task_;
+  std::unique_ptr<Ctl> ctl_;
+  std::unique_ptr<Perception> perception_;
+  FirmwareOptions options_;
+  std::vector<hal::CanBus*> buses_;
+  std::vector<std::unique_ptr<hal::Cia402BusMaster>> masters_;
+  std::vector<std::unique_ptr<hal::SkinDecoder>> skins_;  ///< per bus, may be null
+  std::vector<std::vector<double>> bus_targets_;          ///< per bus, per drive (start-up sized)
+  std::vector<bool> bus_sync_;
+  std::array<JointMap, static_cast<std::size_t>(kJ)> joints_{};
+  int skin_bus_ = -1;
+
+  double dt_ = 0.001;
+  std::uint64_t cycle_ = 0;
+  SupervisorState state_ = SupervisorState::kBoot;
+  std::array<std::uint64_t, 10> state_cycles_{};
+  std::uint64_t state_since_ = 0;
+  std::uint32_t faults_ = 0;
+  bool stop_requested_ = false;
+  bool commanding_ = false;
+  bool have_prev_q_ = false;
+  std::int64_t stale_since_ns_ = -1;
+
+  VecJ q_ = VecJ::Zero(), qd_ = VecJ::Zero(), q_prev_ = VecJ::Zero();
+  VecJ target_ = VecJ::Zero(), target_v_ = VecJ::Zero();
+  VecJ v_max_ = VecJ::Zero(), a_max_ = VecJ::Zero(), lower_ = VecJ::Zero(), upper_ = VecJ::Zero();
+  typename Ctl::Inputs in_;
+  typename Ctl::Outputs out_;
+
+  CycleStats stats_;
+  bool scheduled_ = false;
+  std::int64_t next_deadline_ns_ = 0;
+  std::int64_t period_ns_ = 1000000;
+};
+
+extern template class Application<SuctionDims>;
+extern template class Application<GripperDims>;
+
+}  // namespace ramo::firmware

@@ -1,0 +1,96 @@
+#pragma once
+/// Perception hand-off: the object pose and the point cloud arrive on a non-real-time
+/// thread, which builds the cloud index there and publishes both without locks; the
+/// cycle picks up the newest of each with one atomic exchange (triple buffers, see
+/// CloudIndexExchange in core/collision/cloud_index.hpp). Perception older than
+/// `max_age_s` is reported stale: the application then treats the object as unknown and
+/// holds. Stamps are ns on the application's cycle clock.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "ramo/core/collision/cloud_index.hpp"
+#include "ramo/core/so3.hpp"
+
+namespace ramo::firmware {
+
+/// Single-producer / single-consumer newest-value triple buffer for a small trivially
+/// copyable T. Wait-free on both sides, allocation-free.
+template <class T>
+class LatestValue {
+ public:
+  /// Producer: publishes a copy of `v`.
+  void publish(const T& v) {
+    slots_[back_] = v;
+    const unsigned prev = state_.exchange(back_ | kFresh, std::memory_order_acq_rel);
+    back_ = prev & kMask;
+  }
+  /// Consumer: copies the newest value into `out`; false when nothing was ever published.
+  bool read(T& out) {
+    if ((state_.load(std::memory_order_relaxed) & kFresh) != 0u) {
+      const unsigned prev = state_.exchange(front_, std::memory_order_acq_rel);
+      front_ = prev & kMask;
+      has_ = true;
+    }
+    if (!has_) return false;
+    out = slots_[front_];
+    return true;
+  }
+
+ private:
+  static constexpr unsigned kFresh = 4u, kMask = 3u;
+  std::array<T, 3> slots_{};
+  std::atomic<unsigned> state_{2u};  // the middle slot, not fresh
+  unsigned back_ = 0u, front_ = 1u;
+  bool has_ = false;
+};
+
+struct ObjectSample {
+  Pose pose;                  ///< object frame in the robot base frame
+  std::int64_t stamp_ns = 0;  ///< acquisition time on the cycle clock
+};
+
+template <int CloudCapacity>
+class PerceptionHandoff {
+ public:
+  using Exchange = collision::CloudIndexExchange<CloudCapacity>;
+  using Index = collision::CloudIndex<CloudCapacity>;
+
+  /// `max_age_s` <= 0: perception never goes stale (static perception from files).
+  explicit PerceptionHandoff(double max_age_s = 0.0) : exchange_(std::make_unique<Exchange>()), max_age_s_(max_age_s) {}
+
+  // --- producer (non-RT thread) ---
+  void publishObject(const Pose& pose, std::int64_t stamp_ns) { object_.publish({pose, stamp_ns}); }
+  /// Builds the index of points[0..n) off the cycle and publishes it (O(n log n)).
+  [[nodiscard]] collision::CloudBuildStatus publishCloud(const Vec3* points, int n, std::int64_t stamp_ns) {
+    Index& back = exchange_->back();
+    const collision::CloudBuildStatus st = back.build(points, n);
+    back.setStamp(static_cast<std::uint64_t>(stamp_ns));
+    exchange_->publish();
+    return st;
+  }
+
+  // --- consumer (the cycle) ---
+  /// Newest object pose; false when none yet or older than max_age at `now_ns`.
+  bool object(std::int64_t now_ns, Pose& pose) {
+    ObjectSample s;
+    if (!object_.read(s)) return false;
+    pose = s.pose;
+    last_stamp_ns_ = s.stamp_ns;
+    return max_age_s_ <= 0.0 || static_cast<double>(now_ns - s.stamp_ns) * 1e-9 <= max_age_s_;
+  }
+  /// Newest cloud index (empty until one is published).
+  [[nodiscard]] const Index& cloud() { return exchange_->acquire(); }
+  [[nodiscard]] double maxAge() const { return max_age_s_; }
+  [[nodiscard]] std::int64_t lastObjectStamp() const { return last_stamp_ns_; }
+
+ private:
+  std::unique_ptr<Exchange> exchange_;
+  LatestValue<ObjectSample> object_;
+  double max_age_s_;
+  std::int64_t last_stamp_ns_ = 0;
+};
+
+}  // namespace ramo::firmware

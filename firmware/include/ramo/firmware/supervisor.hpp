@@ -1,0 +1,39 @@
+#pragma once
+/// States and fault reasons of the firmware supervisor (docs/firmware.md).
+
+#include <cstdint>
+
+namespace ramo::firmware {
+
+enum class SupervisorState : std::uint8_t {
+  kBoot,       ///< nothing sent yet; the next cycle starts every drive
+  kConfigure,  ///< NMT reset, boot-up, SDO configuration, NMT start (Cia402Drive phases)
+  kEnable,     ///< CiA 402 enable sequence 0x06 -> 0x07 -> 0x0F
+  kReady,      ///< every drive Operation enabled, holding; waiting for perception to start the task
+  kApproach,   ///< the RAMo task: Controller::start, then Controller::step every cycle
+  kHold,       ///< perception stale: the controller's hold, standing still, drives enabled
+  kDone,       ///< goal reached: holding the last target
+  kSafeStop,   ///< decelerating every joint to standstill within its limits
+  kQuickStop,  ///< standstill reached: CiA 402 quick stop for a few cycles
+  kStopped,    ///< drives disabled; terminal
+};
+[[nodiscard]] const char* toString(SupervisorState s);
+
+/// Why the supervisor went to safe stop (bit set, several may be set).
+namespace fw_fault {
+constexpr std::uint32_t kDriveFault = 1u << 0;        ///< statusword Fault / fault reaction, following error
+constexpr std::uint32_t kEmcy = 1u << 1;              ///< an EMCY with a non-zero error code
+constexpr std::uint32_t kHeartbeat = 1u << 2;         ///< heartbeat or TPDO timeout, NMT state lost, unexpected boot
+constexpr std::uint32_t kBusOff = 1u << 3;            ///< a bus went bus-off
+constexpr std::uint32_t kPerceptionStale = 1u << 4;   ///< perception stale longer than hold_timeout_s
+constexpr std::uint32_t kQpFallback = 1u << 5;        ///< the controller fell back (QP infeasible / cap / numerical, non-finite input)
+constexpr std::uint32_t kWatchdog = 1u << 6;          ///< a wake-up later than the watchdog threshold
+constexpr std::uint32_t kSignal = 1u << 7;            ///< SIGINT / SIGTERM (or a stop request)
+constexpr std::uint32_t kStartUp = 1u << 8;           ///< drive start-up failed (boot / SDO / enable timeout, SDO abort)
+constexpr std::uint32_t kTaskStart = 1u << 9;         ///< Controller::start refused the measured state
+constexpr int kCount = 10;
+}  // namespace fw_fault
+/// Name of one fw_fault bit.
+[[nodiscard]] const char* fwFaultText(std::uint32_t bit);
+
+}  // namespace ramo::firmware

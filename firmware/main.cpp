@@ -1,0 +1,198 @@
+// ramo-firmware: the cabinet application (docs/firmware.md).
+//   ramo-firmware --config DIR [--priority N] [--cpu N] ...     SocketCAN interfaces of bus.yaml
+//   ramo-firmware --task T.yaml --bus B.yaml --replay LOG        against a recorded candump log
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ramo/config/bus_loader.hpp"
+#include "ramo/config/pcd_reader.hpp"
+#include "ramo/config/task_loader.hpp"
+#include "ramo/firmware/application.hpp"
+#include "ramo/firmware/clock.hpp"
+#include "ramo/firmware/rt_setup.hpp"
+#include "ramo/firmware/signals.hpp"
+#include "ramo/hal/candump_replay_bus.hpp"
+#include "ramo/hal/socketcan_bus.hpp"
+
+namespace {
+
+using namespace ramo;
+
+struct Args {
+  std::string config_dir, task, bus, replay, cloud;
+  firmware::RtOptions rt;
+  firmware::FirmwareOptions fw;
+  std::uint64_t max_cycles = 0;
+  bool stats = true;
+};
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: ramo-firmware (--config DIR | --task TASK.yaml --bus BUS.yaml) [options]\n"
+               "  --config DIR            DIR/task.yaml and DIR/bus.yaml\n"
+               "  --task FILE, --bus FILE the task and bus files explicitly\n"
+               "  --replay LOG            run against a candump -l log instead of SocketCAN (simulated clock)\n"
+               "  --cloud FILE.pcd        point cloud (robot base frame) loaded at start-up\n"
+               "  --priority N            SCHED_FIFO priority (default 80, 0 = none)\n"
+               "  --cpu N                 pin the cycle thread to CPU N\n"
+               "  --no-mlock              do not lock memory\n"
+               "  --watchdog-ms X         wake-up later than X ms -> safe stop (default 5, 0 = off)\n"
+               "  --perception-max-age S  perception older than S s -> hold (default 0 = static perception)\n"
+               "  --hold-timeout S        stale perception longer than S s -> safe stop (default 2)\n"
+               "  --cycles N              stop (safe stop) after N cycles\n"
+               "signals: SIGINT/SIGTERM safe stop and exit, SIGUSR1 print the cycle statistics\n");
+}
+
+bool parse(int argc, char** argv, Args& a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(k + " needs a value");
+      return argv[++i];
+    };
+    if (k == "--config") a.config_dir = value();
+    else if (k == "--task") a.task = value();
+    else if (k == "--bus") a.bus = value();
+    else if (k == "--replay") a.replay = value();
+    else if (k == "--cloud") a.cloud = value();
+    else if (k == "--priority") a.rt.priority = std::stoi(value());
+    else if (k == "--cpu") a.rt.cpu = std::stoi(value());
+    else if (k == "--no-mlock") a.rt.lock_memory = false;
+    else if (k == "--watchdog-ms") a.fw.watchdog_s = std::stod(value()) * 1e-3;
+    else if (k == "--perception-max-age") a.fw.perception_max_age_s = std::stod(value());
+    else if (k == "--hold-timeout") a.fw.hold_timeout_s = std::stod(value());
+    else if (k == "--cycles") a.max_cycles = std::stoull(value());
+    else if (k == "--help" || k == "-h") {
+      usage(stdout);
+      std::exit(0);
+    } else {
+      throw std::invalid_argument("unknown option " + k);
+    }
+  }
+  if (!a.config_dir.empty()) {
+    if (a.task.empty()) a.task = a.config_dir + "/task.yaml";
+    if (a.bus.empty()) a.bus = a.config_dir + "/bus.yaml";
+  }
+  if (a.task.empty() || a.bus.empty()) throw std::invalid_argument("give --config DIR or --task and --bus");
+  if (a.rt.priority < 0 || a.rt.priority > 99) throw std::invalid_argument("--priority must be 0..99");
+  return true;
+}
+
+template <class D>
+int runApp(const Args& a, const config::TaskDescription& desc) {
+  auto task = config::toTask<D>(desc);
+  const config::BusConfig bus = config::loadAndCheckBusConfig(a.bus);
+  for (const config::BusLoadReport& r : config::busLoads(bus)) {
+    std::fprintf(stderr, "bus %s (%s): worst-case load %.2f %% (limit %.0f %%)\n", r.bus.c_str(), r.interface.c_str(),
+                 100.0 * r.load, 100.0 * r.limit);
+  }
+  const Pose object = task->object_pose;
+  std::vector<std::unique_ptr<hal::CanBus>> owned;
+  std::vector<hal::CanBus*> buses;
+  for (const config::BusEntry& e : bus.buses) {
+    if (!a.replay.empty()) {
+      hal::CandumpReplayOptions o;
+      o.interface = e.interface;
+      o.skip_tx_lines = true;
+      std::string error;
+      auto r = hal::CandumpReplayBus::open(a.replay, o, error);
+      if (!r) {
+        std::fprintf(stderr, "ramo-firmware: %s\n", error.c_str());
+        return 2;
+      }
+      buses.push_back(r.get());
+      owned.push_back(std::move(r));
+    } else {
+      auto s = std::make_unique<hal::SocketCanBus>();
+      if (s->open(e.interface) != hal::SocketCanOpenResult::kOk) {
+        std::fprintf(stderr, "ramo-firmware: cannot open CAN interface %s (bus %s): errno %d\n", e.interface.c_str(),
+                     e.name.c_str(), s->errnoValue());
+        return 2;
+      }
+      buses.push_back(s.get());
+      owned.push_back(std::move(s));
+    }
+  }
+  firmware::FirmwareOptions fo = a.fw;
+  fo.stop_flag = &firmware::stopFlag();
+  fo.report_flag = &firmware::reportFlag();
+  auto app = std::make_unique<firmware::Application<D>>(std::move(task), bus, buses, fo);
+
+  // Perception from files at start-up (built here, off the cycle, and handed over).
+  std::unique_ptr<firmware::SimulatedClock> sim_clock;
+  std::unique_ptr<firmware::MonotonicClock> mono_clock;
+  firmware::Clock* clock = nullptr;
+  if (!a.replay.empty()) {
+    sim_clock = std::make_unique<firmware::SimulatedClock>();
+    clock = sim_clock.get();
+  } else {
+    mono_clock = std::make_unique<firmware::MonotonicClock>();
+    clock = mono_clock.get();
+  }
+  app->perception().publishObject(object, clock->nowNs());
+  if (!a.cloud.empty()) {
+    const config::PointCloudData pc = config::loadPcd(a.cloud);
+    if (app->perception().publishCloud(pc.points.data(), static_cast<int>(pc.points.size()), clock->nowNs()) !=
+        collision::CloudBuildStatus::kOk) {
+      std::fprintf(stderr, "ramo-firmware: %s has more points than the compiled capacity %d\n", a.cloud.c_str(),
+                   D::kCloudCapacity);
+      return 2;
+    }
+  }
+
+  firmware::installSignalHandlers();
+  if (a.replay.empty()) {
+    const firmware::RtReport rt = firmware::setUpRealTime(a.rt);
+    for (const std::string& w : rt.warnings) std::fprintf(stderr, "ramo-firmware: WARNING: %s\n", w.c_str());
+    std::fprintf(stderr, "ramo-firmware: %s run (memory %s, %s)\n", rt.realtime ? "real-time" : "NON-REAL-TIME",
+                 rt.memory_locked ? "locked" : "not locked", rt.pinned ? "pinned" : "not pinned");
+  }
+  firmware::SupervisorState last = app->state();
+  std::uint64_t n = 0;
+  for (;;) {
+    app->runCycle(*clock);
+    ++n;
+    if (app->state() != last) {
+      last = app->state();
+      std::fprintf(stderr, "ramo-firmware: cycle %llu: %s\n", static_cast<unsigned long long>(app->cycles()),
+                   firmware::toString(last));
+    }
+    if (last == firmware::SupervisorState::kStopped) break;
+    if (a.max_cycles != 0 && n >= a.max_cycles) app->requestStop();
+  }
+  for (int b = 0; b < firmware::fw_fault::kCount; ++b) {
+    const std::uint32_t bit = 1u << b;
+    if ((app->faults() & bit) != 0u) std::fprintf(stderr, "ramo-firmware: safe stop reason: %s\n", firmware::fwFaultText(bit));
+  }
+  firmware::printCycleStats(app->stats(), stderr);
+  return (app->faults() & ~firmware::fw_fault::kSignal) == 0u ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    parse(argc, argv, a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ramo-firmware: %s\n", e.what());
+    usage(stderr);
+    return 2;
+  }
+  try {
+    const config::TaskDescription desc = config::loadTaskDescription(a.task);
+    const std::size_t dofs = desc.manifold.tool.size();
+    if (dofs == static_cast<std::size_t>(SuctionDims::kToolDofs)) return runApp<SuctionDims>(a, desc);
+    if (dofs == static_cast<std::size_t>(GripperDims::kToolDofs)) return runApp<GripperDims>(a, desc);
+    std::fprintf(stderr, "ramo-firmware: %s: %zu tool DOF; this firmware is built for 1 (suction) or 3 (gripper)\n",
+                 a.task.c_str(), dofs);
+    return 2;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "ramo-firmware: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,346 @@
+#include "ramo/firmware/application.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "ramo/core/controller/safe_stop.hpp"
+
+namespace ramo::firmware {
+
+namespace {
+constexpr std::size_t kMaxFramesPerBus = 256;
+}
+
+template <class D>
+Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config::BusConfig& bus,
+                            std::vector<hal::CanBus*> buses, const FirmwareOptions& options)
+    : task_(std::move(task)), ctl_(std::make_unique<Ctl>()), options_(options), buses_(std::move(buses)) {
+  const std::string& urdf = task_->description.urdf;
+  if (buses_.size() != bus.buses.size()) {
+    throw config::ConfigError(bus.file, 0, "firmware: " + std::to_string(bus.buses.size()) + " buses configured but " +
+                                               std::to_string(buses_.size()) + " transports given");
+  }
+  for (hal::CanBus* b : buses_) {
+    if (b == nullptr) throw config::ConfigError(bus.file, 0, "firmware: a bus has no transport");
+  }
+  std::vector<std::string> names;
+  for (const JointDescription& j : task_->chain.description.joints) names.push_back(j.name);
+  config::checkJointNames(bus, names, urdf);
+  const double dt_task = task_->config.dt;
+  if (std::abs(bus.cycle_period_s - dt_task) > 1e-9) {
+    throw config::ConfigError(bus.file, 0, "cycle period " + std::to_string(bus.cycle_period_s) +
+                                               " s differs from the task's cycle.period " + std::to_string(dt_task) +
+                                               " s (" + task_->description.file + ")");
+  }
+  dt_ = dt_task;
+  period_ns_ = static_cast<std::int64_t>(std::llround(dt_ * 1e9));
+
+  for (std::size_t b = 0; b < bus.buses.size(); ++b) {
+    const config::BusEntry& e = bus.buses[b];
+    auto m = std::make_unique<hal::Cia402BusMaster>();
+    for (std::size_t k = 0; k < e.drives.size(); ++k) {
+      if (!m->addDrive(e.drives[k].drive)) {
+        throw config::ConfigError(bus.file, e.drives[k].line, "firmware: too many drives or a duplicate node id on bus " + e.name);
+      }
+      for (int j = 0; j < kJ; ++j) {
+        if (names[static_cast<std::size_t>(j)] == e.drives[k].joint) joints_[static_cast<std::size_t>(j)] = {b, k};
+      }
+    }
+    masters_.push_back(std::move(m));
+    bus_targets_.emplace_back(e.drives.size(), 0.0);
+    bus_sync_.push_back(e.sync && !e.drives.empty());
+    if (e.skin) {
+      skins_.push_back(std::make_unique<hal::SkinDecoder>(e.skin->skin));
+      if (skin_bus_ < 0) skin_bus_ = static_cast<int>(b);
+    } else {
+      skins_.push_back(nullptr);
+    }
+  }
+  if (task_->config.skin_count > 0) {
+    if (skin_bus_ < 0) {
+      throw config::ConfigError(task_->description.file, task_->description.skin_line,
+                                "the task has skin cells but " + bus.file + " has no skin bus");
+    }
+    const std::size_t cells = skins_[static_cast<std::size_t>(skin_bus_)]->cells();
+    if (static_cast<std::size_t>(task_->config.skin_count) > cells) {
+      throw config::ConfigError(task_->description.file, task_->description.skin_line,
+                                "the task has " + std::to_string(task_->config.skin_count) + " skin cells, the skin bus only " +
+                                    std::to_string(cells));
+    }
+  }
+  if (ctl_->configure(task_->chain, task_->model, task_->deformation, task_->manifold, task_->config) != ControllerStatus::kOk) {
+    throw config::ConfigError(task_->description.file, 0, "the controller refused the task's configuration");
+  }
+  v_max_ = task_->chain.velocity_limit;
+  a_max_ = task_->config.joint_acceleration;
+  lower_ = task_->chain.lower;
+  upper_ = task_->chain.upper;
+  perception_ = std::make_unique<Perception>(options_.perception_max_age_s);
+}
+
+template <class D>
+const hal::Cia402Drive& Application<D>::drive(int j) const {
+  const JointMap& m = joints_[static_cast<std::size_t>(j)];
+  return masters_[m.bus]->drive(m.drive);
+}
+
+template <class D>
+void Application<D>::enter(SupervisorState s) {
+  state_ = s;
+  state_since_ = cycle_;
+}
+
+template <class D>
+std::uint32_t Application<D>::driveFaults() {
+  namespace df = hal::drive_fault;
+  std::uint32_t out = 0;
+  for (std::size_t b = 0; b < masters_.size(); ++b) {
+    if (buses_[b]->state() == hal::BusState::kBusOff) out |= fw_fault::kBusOff;
+    const hal::Cia402BusMaster& m = *masters_[b];
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      const std::uint32_t f = m.drive(k).status().faults;
+      if ((f & (df::kDriveFault | df::kFollowingError | df::kLeftOperation)) != 0u) out |= fw_fault::kDriveFault;
+      if ((f & df::kEmcy) != 0u) out |= fw_fault::kEmcy;
+      if ((f & (df::kHeartbeatTimeout | df::kPdoTimeout | df::kNmtStateLost | df::kUnexpectedBoot)) != 0u) out |= fw_fault::kHeartbeat;
+      if ((f & df::kBusOff) != 0u) out |= fw_fault::kBusOff;
+      if ((f & (df::kSdoAbort | df::kSdoTimeout | df::kBootTimeout | df::kEnableTimeout)) != 0u) out |= fw_fault::kStartUp;
+      if (m.drive(k).status().phase == hal::DrivePhase::kFailed) out |= fw_fault::kStartUp;
+    }
+  }
+  return out;
+}
+
+template <class D>
+void Application<D>::rateLimit(const VecJ& v_wanted) {
+  // Velocity- and acceleration-limited integration of the position target: never a jump.
+  for (int j = 0; j < kJ; ++j) {
+    double v = std::isfinite(v_wanted[j]) ? v_wanted[j] : 0.0;
+    v = std::clamp(v, -v_max_[j], v_max_[j]);
+    const double dv = a_max_[j] * dt_;
+    v = std::clamp(v, target_v_[j] - dv, target_v_[j] + dv);
+    target_v_[j] = v;
+    target_[j] += v * dt_;
+  }
+}
+
+template <class D>
+void Application<D>::safeStop(std::uint32_t reason) {
+  faults_ |= reason;
+  if (state_ == SupervisorState::kSafeStop || state_ == SupervisorState::kQuickStop || state_ == SupervisorState::kStopped) return;
+  if (!commanding_) {
+    // Nothing was commanded: the drives are not enabled (or just enabling); disable them.
+    for (auto& m : masters_) {
+      for (std::size_t k = 0; k < m->size(); ++k) m->drive(k).disable();
+    }
+    enter(SupervisorState::kStopped);
+    return;
+  }
+  enter(SupervisorState::kSafeStop);
+}
+
+template <class D>
+void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
+  const std::int64_t now_us = now_ns / 1000;
+  // 1. Drain every bus into its drives and the skin decoder; update the drives.
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    hal::CanBus& bus = *buses_[b];
+    hal::Cia402BusMaster& m = *masters_[b];
+    hal::SkinDecoder* skin = skins_[b].get();
+    bus.advanceTo(now_us);
+    hal::CanFrame f;
+    for (std::size_t n = 0; n < kMaxFramesPerBus && bus.receive(f) == hal::ReceiveResult::kOk; ++n) {
+      const hal::FrameResult r = m.size() > 0 ? m.dispatch(f) : hal::FrameResult::kNotMine;
+      if (r == hal::FrameResult::kNotMine && skin != nullptr) static_cast<void>(skin->onFrame(f, cycle_));
+    }
+    m.update(cycle_, bus.state());
+  }
+  // 2. Joint and skin states.
+  for (int j = 0; j < kJ; ++j) {
+    const hal::Cia402Drive& d = drive(j);
+    q_[j] = d.status().position_rad;
+    if (d.config().tpdo_velocity) {
+      qd_[j] = d.status().velocity_rad_s;
+    } else {
+      qd_[j] = have_prev_q_ ? (q_[j] - q_prev_[j]) / dt_ : 0.0;
+    }
+  }
+  q_prev_ = q_;
+  have_prev_q_ = true;
+  in_.t = static_cast<double>(cycle_) * dt_;
+  in_.q = q_;
+  in_.qd = qd_;
+  in_.object_known = perception_->object(now_ns, in_.object);
+  in_.cloud = &perception_->cloud();
+  if (skin_bus_ >= 0) {
+    const hal::SkinDecoder& sd = *skins_[static_cast<std::size_t>(skin_bus_)];
+    for (int i = 0; i < task_->config.skin_count; ++i) {
+      const hal::SkinCellReading r = sd.cell(static_cast<std::size_t>(i), cycle_);
+      in_.skin[static_cast<std::size_t>(i)] = {r.valid() ? r.distance_m : std::numeric_limits<double>::infinity(), r.valid()};
+    }
+  }
+
+  // 3. Faults that stop whatever is running.
+  std::uint32_t stop = driveFaults();
+  if (options_.watchdog_s > 0.0 && static_cast<double>(lateness_ns) * 1e-9 > options_.watchdog_s) stop |= fw_fault::kWatchdog;
+  if (stop_requested_ || (options_.stop_flag != nullptr && options_.stop_flag->load(std::memory_order_relaxed))) {
+    stop |= fw_fault::kSignal;
+  }
+  if (stop != 0u) safeStop(stop);
+
+  // 4. The supervisor.
+  switch (state_) {
+    case SupervisorState::kBoot:
+      for (auto& m : masters_) m->startAll();
+      enter(SupervisorState::kConfigure);
+      break;
+    case SupervisorState::kConfigure: {
+      bool running = true;
+      for (int j = 0; j < kJ; ++j) running = running && drive(j).status().phase == hal::DrivePhase::kRunning;
+      if (running) {
+        for (auto& m : masters_) m->enableAll();
+        enter(SupervisorState::kEnable);
+      }
+      break;
+    }
+    case SupervisorState::kEnable: {
+      bool enabled = true;
+      for (int j = 0; j < kJ; ++j) enabled = enabled && drive(j).status().operational();
+      if (enabled) {
+        target_ = q_;
+        target_v_.setZero();
+        commanding_ = true;
+        enter(SupervisorState::kReady);
+      }
+      break;
+    }
+    case SupervisorState::kReady:
+      rateLimit(VecJ::Zero());
+      if (options_.start_when_ready && in_.object_known) {
+        in_.q = target_;  // start the task from the position the drives hold (no jump)
+        in_.qd.setZero();
+        if (ctl_->start(in_) == ControllerStatus::kOk) {
+          enter(SupervisorState::kApproach);
+        } else {
+          safeStop(fw_fault::kTaskStart);
+        }
+      }
+      break;
+    case SupervisorState::kApproach:
+    case SupervisorState::kHold: {
+      ctl_->step(in_, out_);
+      const FaultSet& f = out_.faults;
+      const bool qp_failed = f.has(Fault::kQpInfeasible) || f.has(Fault::kQpNumerical) || f.has(Fault::kNonFiniteInput) ||
+                             f.has(Fault::kNotStarted) || (f.has(Fault::kQpIterationLimit) && out_.fallback);
+      if (qp_failed) {
+        safeStop(fw_fault::kQpFallback);
+        break;
+      }
+      if (!in_.object_known) {
+        if (state_ != SupervisorState::kHold) {
+          enter(SupervisorState::kHold);
+          stale_since_ns_ = now_ns;
+        } else if (static_cast<double>(now_ns - stale_since_ns_) * 1e-9 > options_.hold_timeout_s) {
+          safeStop(fw_fault::kPerceptionStale);
+          break;
+        }
+      } else if (state_ == SupervisorState::kHold) {
+        enter(SupervisorState::kApproach);
+      }
+      rateLimit(out_.qd_cmd);
+      if (out_.goal_reached) enter(SupervisorState::kDone);
+      break;
+    }
+    case SupervisorState::kDone:
+      rateLimit(VecJ::Zero());
+      break;
+    case SupervisorState::kSafeStop:
+    case SupervisorState::kQuickStop:
+    case SupervisorState::kStopped:
+      break;
+  }
+  // Safe stop (possibly entered above in this cycle): synchronised deceleration within
+  // each joint's acceleration limit (core/controller/safe_stop.hpp), then quick stop and disable.
+  if (state_ == SupervisorState::kSafeStop) {
+    const VecJ v = safeStopVelocity<kJ>(target_v_, a_max_, dt_);
+    target_ += v * dt_;
+    target_v_ = v;
+    if ((v.array() == 0.0).all()) {
+      for (auto& m : masters_) {
+        for (std::size_t k = 0; k < m->size(); ++k) m->drive(k).quickStop();
+      }
+      enter(SupervisorState::kQuickStop);
+    }
+  } else if (state_ == SupervisorState::kQuickStop) {
+    if (cycle_ - state_since_ >= static_cast<std::uint64_t>(options_.quick_stop_cycles)) {
+      for (auto& m : masters_) {
+        for (std::size_t k = 0; k < m->size(); ++k) m->drive(k).disable();
+      }
+      enter(SupervisorState::kStopped);
+      commanding_ = false;
+    }
+  }
+
+  // 5. RPDO1 targets + SYNC on every bus with drives.
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    hal::Cia402BusMaster& m = *masters_[b];
+    if (m.size() == 0) continue;
+    std::vector<double>& t = bus_targets_[b];
+    for (int j = 0; j < kJ; ++j) {
+      if (joints_[static_cast<std::size_t>(j)].bus == b) t[joints_[static_cast<std::size_t>(j)].drive] = target_[j];
+    }
+    hal::TxBatch tx;
+    m.encode(t.data(), t.size(), tx, bus_sync_[b]);
+    m.send(*buses_[b], tx);
+  }
+  state_cycles_[static_cast<std::size_t>(state_)] += 1;
+  ++cycle_;
+}
+
+template <class D>
+void Application<D>::runCycle(Clock& clock, CycleHook* hook) {
+  if (!scheduled_) {
+    next_deadline_ns_ = clock.nowNs();
+    scheduled_ = true;
+  }
+  clock.sleepUntil(next_deadline_ns_);
+  const std::int64_t now = clock.nowNs();
+  const std::int64_t late = std::max<std::int64_t>(0, now - next_deadline_ns_);
+  const std::int64_t t0 = monotonicNs();
+  cycle(now, late);
+  const std::int64_t compute = monotonicNs() - t0;
+  stats_.cycles += 1;
+  stats_.compute.add(compute);
+  stats_.lateness.add(late);
+  stats_.worst_lateness_ns = std::max(stats_.worst_lateness_ns, late);
+  stats_.worst_compute_ns = std::max(stats_.worst_compute_ns, compute);
+  if (late > period_ns_ || compute > period_ns_) stats_.overruns += 1;
+  next_deadline_ns_ += period_ns_;
+  const std::int64_t after = clock.nowNs();
+  while (next_deadline_ns_ < after) {  // realign after an overrun: drop the missed deadlines
+    next_deadline_ns_ += period_ns_;
+    stats_.skipped_deadlines += 1;
+  }
+  if (options_.report_flag != nullptr && options_.report_flag->exchange(false, std::memory_order_relaxed)) {
+    printCycleStats(stats_, stderr);
+  }
+  if (hook != nullptr) hook->afterCycle(cycle_ - 1);
+}
+
+template <class D>
+std::uint64_t Application<D>::run(Clock& clock, std::uint64_t max_cycles, CycleHook* hook, bool stop_when_done) {
+  std::uint64_t n = 0;
+  while (max_cycles == 0 || n < max_cycles) {
+    runCycle(clock, hook);
+    ++n;
+    if (state_ == SupervisorState::kStopped) break;
+    if (stop_when_done && state_ == SupervisorState::kDone) break;
+  }
+  return n;
+}
+
+template class Application<SuctionDims>;
+template class Application<GripperDims>;
+
+}  // namespace ramo::firmware

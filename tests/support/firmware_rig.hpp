@@ -1,0 +1,113 @@
+#pragma once
+/// Test rig for the firmware application: suction_sphere.yaml + ur10e_3bus.yaml, the
+/// application on a SimulatedClock against SimPlant (simulated CiA 402 drives on
+/// VirtualBuses), the arm powered on at a configuration that puts the cup above the
+/// learned path's mean start, pointing down (damped-least-squares IK below).
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "ramo/config/bus_loader.hpp"
+#include "ramo/config/task_loader.hpp"
+#include "ramo/firmware/application.hpp"
+#include "ramo/firmware/sim_plant.hpp"
+
+namespace ramo::test {
+
+inline std::string firmwareSource(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+
+/// Damped least squares on the tool pose (position and orientation): q with
+/// tool(q) = (p, R) from `seed`. Start-up code.
+template <int NJ>
+Eigen::Matrix<double, NJ, 1> solveToolIk(const Chain<NJ>& chain, const Vec3& p, const Mat3& R, Eigen::Matrix<double, NJ, 1> q) {
+  ChainData<NJ> data;
+  typename Chain<NJ>::Jacobian J;
+  for (int it = 0; it < 200; ++it) {
+    forwardKinematics(chain, data, q);
+    Eigen::Matrix<double, 6, 1> e;
+    e.template head<3>() = p - data.tool.p;
+    e.template tail<3>() = so3::log(R * data.tool.R.transpose());
+    if (e.norm() < 1e-10) break;
+    toolJacobian(data, chain, J);
+    const double lambda2 = 1e-4;
+    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+    q += J.transpose() * A.ldlt().solve(e);
+  }
+  return q;
+}
+
+struct FirmwareRig {
+  using App = firmware::Application<SuctionDims>;
+  using VecJ = App::VecJ;
+
+  explicit FirmwareRig(firmware::FirmwareOptions options = {}) {
+    auto task = config::loadTask<SuctionDims>(firmwareSource("config/tasks/suction_sphere.yaml"));
+    bus = config::loadAndCheckBusConfig(firmwareSource("config/buses/ur10e_3bus.yaml"));
+    VecJ seed;
+    seed << 0.3, -1.9, 1.9, -1.571, -1.571, 0.0;
+    q0 = solveToolIk<6>(task->chain, Vec3(0.21, -0.21, 0.56), so3::rpy(M_PI, 0.0, 0.0), seed);
+    std::map<std::string, double> initial;
+    for (std::size_t j = 0; j < task->chain.description.joints.size(); ++j) {
+      initial[task->chain.description.joints[j].name] = q0[static_cast<Eigen::Index>(j)];
+      names.push_back(task->chain.description.joints[j].name);
+    }
+    object = task->object_pose;
+    plant = std::make_unique<firmware::SimPlant>(bus, initial);
+    app = std::make_unique<App>(std::move(task), bus, plant->firmwareBuses(), options);
+    app->perception().publishObject(object, 0);
+  }
+
+  /// One executor cycle + plant step; checks every commanded step against the limits.
+  void step() {
+    app->runCycle(clock, plant.get());
+    const VecJ& t = app->targets();
+    if (app->commanding()) {
+      if (have_prev) {
+        const VecJ v = (t - prev_target) / app->period();
+        const VecJ a = (v - prev_v) / app->period();
+        for (int j = 0; j < 6; ++j) {
+          worst_v_ratio = std::max(worst_v_ratio, std::abs(v[j]) / app->velocityLimit()[j]);
+          if (have_prev_v) worst_a_ratio = std::max(worst_a_ratio, std::abs(a[j]) / app->accelerationLimit()[j]);
+        }
+        prev_v = v;
+        have_prev_v = true;
+      }
+      prev_target = t;
+      have_prev = true;
+      // The drives follow the RPDO targets exactly (SimulatedCia402Drive, no lag): the
+      // position on the bus is the target quantised to counts.
+    } else {
+      have_prev = have_prev_v = false;
+    }
+  }
+  /// Steps until `pred` or `max` cycles; returns the cycles stepped.
+  template <class Pred>
+  int stepUntil(Pred pred, int max) {
+    for (int k = 0; k < max; ++k) {
+      if (pred()) return k;
+      step();
+    }
+    return max;
+  }
+  int stepUntilState(firmware::SupervisorState s, int max) {
+    return stepUntil([&] { return app->state() == s; }, max);
+  }
+  /// Publishes the object pose stamped now (live perception).
+  void publishObject() { app->perception().publishObject(object, clock.nowNs()); }
+
+  config::BusConfig bus;
+  std::unique_ptr<firmware::SimPlant> plant;
+  std::unique_ptr<App> app;
+  firmware::SimulatedClock clock;
+  VecJ q0 = VecJ::Zero();
+  Pose object;
+  std::vector<std::string> names;
+  VecJ prev_target = VecJ::Zero(), prev_v = VecJ::Zero();
+  bool have_prev = false, have_prev_v = false;
+  double worst_v_ratio = 0.0, worst_a_ratio = 0.0;  ///< max |step| / limit over the run
+};
+
+}  // namespace ramo::test

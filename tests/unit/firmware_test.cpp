@@ -1,0 +1,233 @@
+// The firmware application against simulated CiA 402 drives on VirtualBuses, on a
+// simulated clock: start-up, enable, approach, and every fault path to safe stop.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <limits>
+
+#include "firmware_rig.hpp"
+
+namespace ramo {
+namespace {
+
+using firmware::SupervisorState;
+namespace fw_fault = firmware::fw_fault;
+constexpr double kTol = 1e-6;  // relative, floating-point slack on the limits
+
+TEST(Firmware, IkPutsTheCupAboveTheLearnedStartPointingDown) {
+  test::FirmwareRig rig;
+  ChainData<6> d;
+  forwardKinematics(rig.app->task().chain, d, rig.q0);
+  EXPECT_LT((d.tool.p - Vec3(0.21, -0.21, 0.56)).norm(), 1e-6);
+  EXPECT_LT((d.tool.R.col(2) - Vec3(0.0, 0.0, -1.0)).norm(), 1e-6);
+}
+
+TEST(Firmware, EnablesEveryDriveReachesApproachAndCommandsMotion) {
+  test::FirmwareRig rig;
+  EXPECT_EQ(rig.app->state(), SupervisorState::kBoot);
+  const int to_ready = rig.stepUntilState(SupervisorState::kReady, 3000);
+  ASSERT_LT(to_ready, 3000) << firmware::toString(rig.app->state());
+  for (int j = 0; j < 6; ++j) EXPECT_TRUE(rig.app->drive(j).status().operational()) << j;
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kConfigure), 0u);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kEnable), 0u);
+  // Enabling never jumps: the first target is where the drive stands.
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(rig.app->targets()[j], rig.q0[j], 1e-5) << j;
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 10), 10);
+  for (int k = 0; k < 1500; ++k) rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+  EXPECT_EQ(rig.app->faults(), 0u);
+  double moved = 0.0;
+  for (int j = 0; j < 6; ++j) moved += std::abs(rig.plant->positionRad(rig.names[static_cast<std::size_t>(j)]) - rig.q0[j]);
+  EXPECT_GT(moved, 1e-2);
+  EXPECT_GT(rig.app->controllerOutputs().chi[0], 0.0);  // s advances
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  // The drives follow the targets (to the count).
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_NEAR(rig.plant->positionRad(rig.names[static_cast<std::size_t>(j)]), rig.app->targets()[j], 1e-4) << j;
+  }
+  const firmware::CycleStats& st = rig.app->stats();
+  EXPECT_EQ(st.cycles, rig.app->cycles());
+  EXPECT_EQ(st.worst_lateness_ns, 0);
+  EXPECT_EQ(st.compute.count(), st.cycles);
+}
+
+TEST(Firmware, ReachesTheGoalAndIsDone) {
+  test::FirmwareRig rig;
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  const int n = rig.stepUntil([&] { return rig.app->state() != SupervisorState::kApproach; }, 20000);
+  EXPECT_LT(n, 20000);
+  EXPECT_GT(n, 5000);  // v_max of s is 0.15/s: at least 6.7 s
+  std::printf("approach: %d cycles, compute median <= %.0f us, p99 <= %.0f us, max %.1f us\n", n,
+              static_cast<double>(rig.app->stats().compute.quantileNs(0.5)) * 1e-3,
+              static_cast<double>(rig.app->stats().compute.quantileNs(0.99)) * 1e-3,
+              static_cast<double>(rig.app->stats().compute.maxNs()) * 1e-3);
+  EXPECT_EQ(rig.app->state(), SupervisorState::kDone) << firmware::toString(rig.app->state());
+  EXPECT_EQ(rig.app->faults(), 0u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+}
+
+enum class Inject { kDriveFault, kEmcy, kHeartbeat, kBusOff, kStalePerception, kQpFallback, kWatchdog, kSignal };
+
+struct FaultCase {
+  Inject inject;
+  std::uint32_t expected;
+  const char* name;
+};
+
+class FirmwareFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(FirmwareFault, EndsInSafeStopWithinTheLimits) {
+  const FaultCase c = GetParam();
+  std::atomic<bool> stop{false};
+  firmware::FirmwareOptions o;
+  o.stop_flag = &stop;
+  if (c.inject == Inject::kStalePerception) {
+    o.perception_max_age_s = 0.05;
+    o.hold_timeout_s = 0.2;
+  }
+  test::FirmwareRig rig(o);
+  const bool live = c.inject == Inject::kStalePerception;
+  auto stepLive = [&] {
+    if (live) rig.publishObject();
+    rig.step();
+  };
+  for (int k = 0; k < 3000 && rig.app->state() != SupervisorState::kApproach; ++k) stepLive();
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  for (int k = 0; k < 800; ++k) stepLive();
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  ASSERT_GT(rig.app->targetVelocity().norm(), 1e-3) << "must be moving when the fault comes";
+  switch (c.inject) {
+    case Inject::kDriveFault: rig.plant->drive("elbow_joint").setFollowingError(true); break;
+    case Inject::kEmcy: rig.plant->injectFault("wrist_1_joint", 0x2310); break;
+    case Inject::kHeartbeat: rig.plant->drive("shoulder_lift_joint").setSilent(true); break;
+    case Inject::kBusOff: rig.plant->firmwareBus(1).forceState(hal::BusState::kBusOff); break;
+    case Inject::kStalePerception: break;  // publishing stops
+    case Inject::kQpFallback: {  // a non-finite object pose: the controller's fallback command
+      Pose bad = rig.object;
+      bad.p.x() = std::numeric_limits<double>::quiet_NaN();
+      rig.app->perception().publishObject(bad, rig.clock.nowNs());
+      break;
+    }
+    case Inject::kWatchdog: rig.clock.injectLateness(10000000); break;
+    case Inject::kSignal: stop = true; break;
+  }
+  bool held = false;
+  const int n = rig.stepUntil(
+      [&] {
+        held = held || rig.app->state() == SupervisorState::kHold;
+        return rig.app->state() == SupervisorState::kStopped;
+      },
+      5000);
+  EXPECT_LT(n, 5000);
+  EXPECT_EQ(rig.app->state(), SupervisorState::kStopped);
+  EXPECT_NE(rig.app->faults() & c.expected, 0u) << "faults " << rig.app->faults();
+  if (!live) {  // a stale hold already stands still: safe stop then lasts no cycle
+    EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  }
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kQuickStop), 0u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
+  if (c.inject == Inject::kStalePerception) {
+    EXPECT_TRUE(held);
+  }
+  if (c.inject == Inject::kWatchdog) {
+    EXPECT_EQ(rig.app->stats().worst_lateness_ns, 10000000);
+    EXPECT_GE(rig.app->stats().overruns, 1u);
+    EXPECT_EQ(rig.app->stats().skipped_deadlines, 9u);
+  }
+  // The drives that still talk are disabled at the end.
+  for (int j = 0; j < 6; ++j) {
+    const hal::Cia402Drive& d = rig.app->drive(j);
+    EXPECT_FALSE(d.status().operational() && d.status().faults == 0u) << j;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, FirmwareFault,
+                         ::testing::Values(FaultCase{Inject::kDriveFault, fw_fault::kDriveFault, "drive_fault"},
+                                           FaultCase{Inject::kEmcy, fw_fault::kEmcy, "emcy"},
+                                           FaultCase{Inject::kHeartbeat, fw_fault::kHeartbeat, "heartbeat"},
+                                           FaultCase{Inject::kBusOff, fw_fault::kBusOff, "bus_off"},
+                                           FaultCase{Inject::kStalePerception, fw_fault::kPerceptionStale, "stale_perception"},
+                                           FaultCase{Inject::kQpFallback, fw_fault::kQpFallback, "qp_fallback"},
+                                           FaultCase{Inject::kWatchdog, fw_fault::kWatchdog, "watchdog"},
+                                           FaultCase{Inject::kSignal, fw_fault::kSignal, "sigterm"}),
+                         [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
+
+TEST(Firmware, StalePerceptionHoldsAndResumesWhenItComesBack) {
+  firmware::FirmwareOptions o;
+  o.perception_max_age_s = 0.05;
+  o.hold_timeout_s = 5.0;
+  test::FirmwareRig rig(o);
+  for (int k = 0; k < 3000 && rig.app->state() != SupervisorState::kApproach; ++k) {
+    rig.publishObject();
+    rig.step();
+  }
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  for (int k = 0; k < 500; ++k) {
+    rig.publishObject();
+    rig.step();
+  }
+  for (int k = 0; k < 1000; ++k) rig.step();  // no perception for 1 s
+  EXPECT_EQ(rig.app->state(), SupervisorState::kHold);
+  EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);  // standing still
+  for (int k = 0; k < 10; ++k) {
+    rig.publishObject();
+    rig.step();
+  }
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+  EXPECT_EQ(rig.app->faults(), 0u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+}
+
+TEST(Firmware, DriveStartUpFailureStopsWithoutCommanding) {
+  test::FirmwareRig rig;
+  rig.plant->drive("wrist_2_joint").abortSdoOn(0x6060, 0x06090030);
+  const int n = rig.stepUntilState(SupervisorState::kStopped, 3000);
+  EXPECT_LT(n, 3000);
+  EXPECT_NE(rig.app->faults() & fw_fault::kStartUp, 0u);
+  EXPECT_EQ(rig.app->cyclesIn(SupervisorState::kApproach), 0u);
+  EXPECT_FALSE(rig.app->commanding());
+}
+
+TEST(Firmware, RefusesABusFileWhoseJointsDoNotMatchTheUrdf) {
+  auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
+  config::BusConfig bus = config::loadAndCheckBusConfig(test::firmwareSource("config/buses/ur10e_3bus.yaml"));
+  bus.buses[0].drives[0].joint = "no_such_joint";
+  firmware::SimPlant plant(bus, {});
+  EXPECT_THROW(firmware::Application<SuctionDims>(std::move(task), bus, plant.firmwareBuses()), config::ConfigError);
+}
+
+TEST(Firmware, HistogramBinsAndQuantiles) {
+  firmware::CycleHistogram h(10000);
+  for (int i = 0; i < 99; ++i) h.add(25000);
+  h.add(5000000);  // overflow
+  EXPECT_EQ(h.count(), 100u);
+  EXPECT_EQ(h.bin(2), 99u);
+  EXPECT_EQ(h.overflow(), 1u);
+  EXPECT_EQ(h.quantileNs(0.5), 30000);
+  EXPECT_EQ(h.maxNs(), 5000000);
+  EXPECT_EQ(h.minNs(), 25000);
+}
+
+TEST(Firmware, LatestValueGivesTheNewest) {
+  firmware::LatestValue<int> v;
+  int out = -1;
+  EXPECT_FALSE(v.read(out));
+  v.publish(1);
+  v.publish(2);
+  ASSERT_TRUE(v.read(out));
+  EXPECT_EQ(out, 2);
+  ASSERT_TRUE(v.read(out));
+  EXPECT_EQ(out, 2);
+  v.publish(3);
+  ASSERT_TRUE(v.read(out));
+  EXPECT_EQ(out, 3);
+}
+
+}  // namespace
+}  // namespace ramo
