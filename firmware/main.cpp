@@ -13,6 +13,7 @@
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/firmware/clock.hpp"
+#include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/rt_setup.hpp"
 #include "ramo/firmware/signals.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
@@ -95,11 +96,8 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
   std::vector<hal::CanBus*> buses;
   for (const config::BusEntry& e : bus.buses) {
     if (!a.replay.empty()) {
-      hal::CandumpReplayOptions o;
-      o.interface = e.interface;
-      o.skip_tx_lines = true;
       std::string error;
-      auto r = hal::CandumpReplayBus::open(a.replay, o, error);
+      auto r = firmware::openReplay(a.replay, e.interface, error);
       if (!r) {
         std::fprintf(stderr, "ramo-firmware: %s\n", error.c_str());
         return 2;

@@ -14,6 +14,7 @@
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/firmware/sim_plant.hpp"
+#include "ramo/hal/recording_bus.hpp"
 
 namespace ramo::test {
 
@@ -43,7 +44,8 @@ struct FirmwareRig {
   using App = firmware::Application<SuctionDims>;
   using VecJ = App::VecJ;
 
-  explicit FirmwareRig(firmware::FirmwareOptions options = {}) {
+  /// `record`: log every bus (both directions, " T"/" R" suffixes) into this writer.
+  explicit FirmwareRig(firmware::FirmwareOptions options = {}, hal::CandumpWriter* record = nullptr) {
     auto task = config::loadTask<SuctionDims>(firmwareSource("config/tasks/suction_sphere.yaml"));
     bus = config::loadAndCheckBusConfig(firmwareSource("config/buses/ur10e_3bus.yaml"));
     VecJ seed;
@@ -56,7 +58,16 @@ struct FirmwareRig {
     }
     object = task->object_pose;
     plant = std::make_unique<firmware::SimPlant>(bus, initial);
-    app = std::make_unique<App>(std::move(task), bus, plant->firmwareBuses(), options);
+    std::vector<hal::CanBus*> buses = plant->firmwareBuses();
+    if (record != nullptr) {
+      for (hal::CanBus*& b : buses) {
+        hal::RecordingOptions ro;
+        ro.direction_suffix = true;
+        recorders.push_back(std::make_unique<hal::RecordingBus>(*b, *record, ro));
+        b = recorders.back().get();
+      }
+    }
+    app = std::make_unique<App>(std::move(task), bus, buses, options);
     app->perception().publishObject(object, 0);
   }
 
@@ -100,6 +111,7 @@ struct FirmwareRig {
 
   config::BusConfig bus;
   std::unique_ptr<firmware::SimPlant> plant;
+  std::vector<std::unique_ptr<hal::RecordingBus>> recorders;
   std::unique_ptr<App> app;
   firmware::SimulatedClock clock;
   VecJ q0 = VecJ::Zero();

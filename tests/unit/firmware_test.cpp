@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "firmware_rig.hpp"
+#include "ramo/firmware/replay.hpp"
 
 namespace ramo {
 namespace {
@@ -200,6 +201,35 @@ TEST(Firmware, RefusesABusFileWhoseJointsDoNotMatchTheUrdf) {
   bus.buses[0].drives[0].joint = "no_such_joint";
   firmware::SimPlant plant(bus, {});
   EXPECT_THROW(firmware::Application<SuctionDims>(std::move(task), bus, plant.firmwareBuses()), config::ConfigError);
+}
+
+TEST(Firmware, ReplayedEnableAndRunSessionReachesApproachAndCommandsTheSameMotion) {
+  hal::CandumpWriter writer(static_cast<std::FILE*>(nullptr), std::size_t{32} << 20, false);
+  test::FirmwareRig rig({}, &writer);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  for (int k = 0; k < 500; ++k) rig.step();
+  ASSERT_EQ(writer.linesDropped(), 0u);
+  const std::string log(writer.text());
+
+  // The same application code against the log, on a simulated clock (no plant).
+  auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
+  std::vector<std::unique_ptr<firmware::ReceivedOnlyBus>> replay;
+  std::vector<hal::CanBus*> buses;
+  for (const config::BusEntry& e : rig.bus.buses) {
+    hal::CandumpReplayOptions o;
+    o.interface = e.interface;
+    replay.push_back(std::make_unique<firmware::ReceivedOnlyBus>(std::make_unique<hal::CandumpReplayBus>(log, o)));
+    buses.push_back(replay.back().get());
+  }
+  firmware::Application<SuctionDims> app(std::move(task), rig.bus, buses);
+  app.perception().publishObject(rig.object, 0);
+  firmware::SimulatedClock clock;
+  for (std::uint64_t k = 0; k < rig.app->cycles(); ++k) app.runCycle(clock);
+  EXPECT_EQ(app.state(), SupervisorState::kApproach);
+  EXPECT_EQ(app.cyclesIn(SupervisorState::kApproach), rig.app->cyclesIn(SupervisorState::kApproach));
+  EXPECT_EQ(app.faults(), 0u);
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(app.targets()[j], rig.app->targets()[j]) << j;  // bit for bit
+  EXPECT_GT((app.targets() - rig.q0).norm(), 1e-3);
 }
 
 TEST(Firmware, HistogramBinsAndQuantiles) {
