@@ -13,6 +13,7 @@
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/firmware/clock.hpp"
+#include "ramo/firmware/perception_udp.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/rt_setup.hpp"
 #include "ramo/firmware/signals.hpp"
@@ -28,6 +29,7 @@ struct Args {
   firmware::RtOptions rt;
   firmware::FirmwareOptions fw;
   std::uint64_t max_cycles = 0;
+  int udp_port = -1;
   bool stats = true;
 };
 
@@ -45,6 +47,7 @@ void usage(std::FILE* out) {
                "  --perception-max-age S  perception older than S s -> hold (default 0 = static perception)\n"
                "  --hold-timeout S        stale perception longer than S s -> safe stop (default 2)\n"
                "  --cycles N              stop (safe stop) after N cycles\n"
+               "  --udp-port P            receive object poses and clouds on 127.0.0.1:P (docs/firmware.md)\n"
                "signals: SIGINT/SIGTERM safe stop and exit, SIGUSR1 print the cycle statistics\n");
 }
 
@@ -67,6 +70,7 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--perception-max-age") a.fw.perception_max_age_s = std::stod(value());
     else if (k == "--hold-timeout") a.fw.hold_timeout_s = std::stod(value());
     else if (k == "--cycles") a.max_cycles = std::stoull(value());
+    else if (k == "--udp-port") a.udp_port = std::stoi(value());
     else if (k == "--help" || k == "-h") {
       usage(stdout);
       std::exit(0);
@@ -142,6 +146,20 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
     }
   }
 
+  firmware::UdpPerceptionReceiver udp;
+  if (a.udp_port >= 0) {
+    if (!a.replay.empty()) {
+      std::fprintf(stderr, "ramo-firmware: --udp-port needs the real clock (not with --replay)\n");
+      return 2;
+    }
+    std::string error;
+    if (!udp.open(static_cast<std::uint16_t>(a.udp_port), error)) {
+      std::fprintf(stderr, "ramo-firmware: %s\n", error.c_str());
+      return 2;
+    }
+    firmware::startUdpPerception(udp, *clock, app->perception());
+    std::fprintf(stderr, "ramo-firmware: perception on udp 127.0.0.1:%u\n", static_cast<unsigned>(udp.port()));
+  }
   firmware::installSignalHandlers();
   if (a.replay.empty()) {
     const firmware::RtReport rt = firmware::setUpRealTime(a.rt);
