@@ -8,3 +8,12 @@ endif()
 if(RAMO_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
   ramo_add_test(test_firmware_udp SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_udp_test.cpp LIBS ramo::firmware LABELS unit)
 endif()
+if(RAMO_BUILD_TOOLS)
+  # The command line end to end against an empty log: start-up, the drives never answer,
+  # --cycles 50 stops cleanly (exit 0) and prints the cycle statistics.
+  add_test(NAME cli_firmware_replay_empty
+    COMMAND ramo-firmware --task ${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml
+            --bus ${PROJECT_SOURCE_DIR}/config/buses/ur10e_3bus.yaml --replay /dev/null --cycles 50)
+  set_tests_properties(cli_firmware_replay_empty PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "cycles 5[0-9], overruns")
+endif()
