@@ -60,7 +60,8 @@ TEST(Firmware, ReachesTheGoalAndIsDone) {
   const int n = rig.stepUntil([&] { return rig.app->state() != SupervisorState::kApproach; }, 20000);
   EXPECT_LT(n, 20000);
   EXPECT_GT(n, 5000);  // v_max of s is 0.15/s: at least 6.7 s
-  std::printf("approach: %d cycles, compute median <= %.0f us, p99 <= %.0f us, max %.1f us\n", n,
+  std::printf("approach: %d cycles, compute mean %.1f us, median <= %.0f us, p99 <= %.0f us, max %.1f us\n", n,
+              rig.app->stats().compute.meanNs() * 1e-3,
               static_cast<double>(rig.app->stats().compute.quantileNs(0.5)) * 1e-3,
               static_cast<double>(rig.app->stats().compute.quantileNs(0.99)) * 1e-3,
               static_cast<double>(rig.app->stats().compute.maxNs()) * 1e-3);
