@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "../support/controller_scene.hpp"
 
@@ -15,6 +16,14 @@ namespace {
 std::int64_t nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// CPU time of this thread: immune to preemption by other processes on a shared machine
+// (not to cache pollution), so its maximum bounds the cycle's own worst case.
+std::int64_t threadCpuNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
 void BM_ControllerStep(benchmark::State& st) {
@@ -44,9 +53,9 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-void BM_ControllerCycles(benchmark::State& st) {
+void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
   auto cfg = ramo::test::suctionConfig();
-  cfg.clock_ns = &nowNs;
+  cfg.clock_ns = clock;
   for (auto _ : st) {
     auto scene = ramo::test::makeBinScene(50000, cfg);
     auto in = scene.start;
@@ -80,7 +89,10 @@ void BM_ControllerCycles(benchmark::State& st) {
     st.counters["dist_rows_max"] = percentile(rows, 1.0);
   }
 }
+void BM_ControllerCycles(benchmark::State& st) { controllerCycles(st, &nowNs); }
+void BM_ControllerCyclesThreadCpu(benchmark::State& st) { controllerCycles(st, &threadCpuNs); }
 BENCHMARK(BM_ControllerCycles)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ControllerCyclesThreadCpu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
