@@ -23,6 +23,7 @@ struct RunResult {
   double max_joint_velocity_ratio = 0.0;
   bool within_joint_limits = true;
   bool any_fallback = false;
+  double max_deformation = 0.0;  // largest |[chi_N, chi_B]| seen
   Outputs last;
 };
 
@@ -40,6 +41,7 @@ RunResult run(SuctionController& c, Inputs in, double t_max, Hook&& hook) {
     hook(t, in);
     c.step(in, out);
     r.any_fallback = r.any_fallback || out.fallback;
+    r.max_deformation = std::max(r.max_deformation, out.chi.segment<10>(SuctionController::kIdxN).norm());
     for (int j = 0; j < 6; ++j) {
       r.max_joint_velocity_ratio = std::max(r.max_joint_velocity_ratio, std::abs(out.qd_cmd[j]) / chain.velocity_limit[j]);
     }
@@ -133,8 +135,9 @@ TEST(Controller, AvoidsAStaticSphereOnThePathAndStillReachesTheGoal) {
   const RunResult r = run(*c, in, 20.0);
   EXPECT_TRUE(r.reached) << "position error " << r.last.goal_position_error << " s " << r.last.chi[0];
   EXPECT_GE(r.min_clearance, c->config().d_th - 0.002);
-  // The path had to bend: some deformation amplitude was used... and decays again.
-  EXPECT_LT(r.last.chi.segment<10>(SuctionController::kIdxN).norm(), 0.05);
+  // The path had to bend (deformation amplitudes were used) and straightens again.
+  EXPECT_GT(r.max_deformation, 0.01);
+  EXPECT_LT(r.last.chi.segment<10>(SuctionController::kIdxN).norm(), 0.5 * r.max_deformation);
 }
 
 TEST(Controller, MovingObstacleOnTheToolHoldsTheApproachThenItResumes) {
@@ -267,9 +270,8 @@ TEST(Controller, IterationCapAndUnknownObjectGiveTheSafeFallback) {
     in.q = out.q_target;
     in.qd = out.qd_cmd;
   }
-  // A joint pinned at its velocity bound makes the optimum need at least one active-set
+  // A joint pinned at its position limit makes the optimum need at least one active-set
   // change; with a cap of 0 the solver must stop at the iteration limit.
-  ASSERT_GE(out.active_constraints, 0);
   Inputs pinned = in;
   pinned.q[0] = c->chain().upper[0] - 1e-9;  // no room: qd_0 <= 0 becomes active
   c->solver().settings.max_iterations = 0;

@@ -1,8 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "../support/robots.hpp"
 #include "ramo/config/task_loader.hpp"
@@ -13,6 +14,23 @@ namespace {
 const std::string kSuction = test::sourcePath("config/tasks/suction_sphere.yaml");
 const std::string kGripper = test::sourcePath("config/tasks/gripper_cylinder.yaml");
 
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+/// True when `e` contains "<name>:<digits>: ", i.e. a file:line prefix.
+bool hasFileLine(const std::string& e, const std::string& name) {
+  for (std::size_t at = e.find(name + ":"); at != std::string::npos; at = e.find(name + ":", at + 1)) {
+    std::size_t i = at + name.size() + 1, digits = 0;
+    while (i < e.size() && std::isdigit(static_cast<unsigned char>(e[i])) != 0) ++i, ++digits;
+    if (digits > 0 && e.compare(i, 2, ": ") == 0) return true;
+  }
+  return false;
+}
+
 std::string slurp(const std::string& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -22,8 +40,8 @@ std::string slurp(const std::string& p) {
 std::string variant(const std::string& name, const std::string& text) {
   const std::string p = test::sourcePath("build/test-tasks/" + name);
   std::filesystem::create_directories(std::filesystem::path(p).parent_path());
-  std::string t = std::regex_replace(text, std::regex(R"(\.\./robots/)"), test::sourcePath("config/robots/"));
-  t = std::regex_replace(t, std::regex(R"(\.\./models/)"), test::sourcePath("config/models/"));
+  std::string t = replaceAll(text, "../robots/", test::sourcePath("config/robots/"));
+  t = replaceAll(t, "../models/", test::sourcePath("config/models/"));
   std::ofstream(p) << t;
   return p;
 }
@@ -72,8 +90,7 @@ TEST(TaskLoader, WrongDeploymentNamesTheCountThatDiffers) {
 
 TEST(TaskLoader, TooManyHullSpheres) {
   std::string t = slurp(kSuction);
-  t = std::regex_replace(t, std::regex(R"(  trajectory:\n)"),
-                         "  trajectory:\n    - {centre: [0.0, 0.0, -0.2], radius: 0.04}\n");
+  t = replaceAll(t, "  trajectory:\n", "  trajectory:\n    - {centre: [0.0, 0.0, -0.2], radius: 0.04}\n");
   const std::string e = errorOf<SuctionDims>(variant("hull4.yaml", t));
   EXPECT_NE(e.find("hulls.trajectory spheres: the file has 4"), std::string::npos) << e;
   EXPECT_NE(e.find("Dims::kTrajHullSpheres"), std::string::npos) << e;
@@ -104,7 +121,7 @@ TEST(TaskLoader, BadValuesGiveFileAndLine) {
     t.replace(at, c.from.size(), c.to);
     const std::string e = errorOf<SuctionDims>(variant("bad.yaml", t));
     EXPECT_NE(e.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << e;
-    EXPECT_TRUE(std::regex_search(e, std::regex(R"(bad\.yaml:[0-9]+: )"))) << "no file:line in: " << e;
+    EXPECT_TRUE(hasFileLine(e, "bad.yaml")) << "no file:line in: " << e;
   }
 }
 
@@ -113,7 +130,7 @@ TEST(TaskLoader, MissingFilesAndSyntaxErrors) {
   const std::string e = errorOf<SuctionDims>(variant("syntax.yaml", "object: [1, 2\nrobot: {"));
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
   std::string t = slurp(kSuction);
-  t = std::regex_replace(t, std::regex(R"(\.\./models/bin\.yaml)"), "../models/none.yaml");
+  t = replaceAll(t, "../models/bin.yaml", "../models/none.yaml");
   const std::string m = errorOf<SuctionDims>(variant("nomodel.yaml", t));
   EXPECT_NE(m.find("none.yaml"), std::string::npos) << m;
 }
