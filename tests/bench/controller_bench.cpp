@@ -2,7 +2,10 @@
 // obstacles, a 4-sphere tool hull and 5 trajectory instances of 3 spheres (issue 7).
 // BM_ControllerStep: Google Benchmark's own timing of one step along the approach.
 // BM_ControllerCycles: 10 000 consecutive cycles timed one by one: median, p99, max,
-// and the median of every component (Outputs::timing).
+// and the median of every component (Outputs::timing). The first cycle after construction
+// is reported on its own (first_us): it touches the controller's static storage for the
+// first time and starts the QP cold; the firmware runs it after mlockall and a prefault
+// in Ready, so max_after_first_us is the figure of a running approach.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -79,6 +82,8 @@ void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
     st.counters["median_us"] = percentile(total, 0.5);
     st.counters["p99_us"] = percentile(total, 0.99);
     st.counters["max_us"] = percentile(total, 1.0);
+    st.counters["first_us"] = total.front();
+    st.counters["max_after_first_us"] = percentile(std::vector<double>(total.begin() + 1, total.end()), 1.0);
     st.counters["kinematics_us"] = percentile(kin, 0.5);
     st.counters["manifold_us"] = percentile(man, 0.5);
     st.counters["trajectory_us"] = percentile(traj, 0.5);
