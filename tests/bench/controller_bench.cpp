@@ -4,13 +4,18 @@
 // BM_ControllerCycles: 10 000 consecutive cycles timed one by one: median, p99, max,
 // and the median of every component (Outputs::timing). The first cycle after construction
 // is reported on its own (first_us): it touches the controller's static storage for the
-// first time and starts the QP cold; the firmware runs it after mlockall and a prefault
-// in Ready, so max_after_first_us is the figure of a running approach.
+// first time and starts the QP cold. Like the firmware (rt_setup.cpp), the run locks and
+// so prefaults all memory (mlockall) after building the scene when that is permitted
+// (counter memory_locked); without it the first cycle pays the page faults of the
+// controller's storage (~0.45 ms here, ~0.23 ms with it; later repetitions' first cycles
+// ~0.08 ms: the rest is the process's first use of its data, not the cold QP start).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+
+#include <sys/mman.h>
 
 #include "../support/controller_scene.hpp"
 
@@ -64,6 +69,8 @@ void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
     auto in = scene.start;
     ramo::test::SuctionController::Outputs out;
     std::vector<double> total, kin, man, traj, dist, build, solve, iters, rows;
+    for (auto* v : {&total, &kin, &man, &traj, &dist, &build, &solve, &iters, &rows}) v->reserve(10000);
+    const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
     for (int k = 0; k < 10000; ++k) {
       in.t = k * cfg.dt;
       scene.controller->step(in, out);
@@ -82,6 +89,8 @@ void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
     st.counters["median_us"] = percentile(total, 0.5);
     st.counters["p99_us"] = percentile(total, 0.99);
     st.counters["max_us"] = percentile(total, 1.0);
+    if (locked) munlockall();
+    st.counters["memory_locked"] = locked ? 1.0 : 0.0;
     st.counters["first_us"] = total.front();
     st.counters["max_after_first_us"] = percentile(std::vector<double>(total.begin() + 1, total.end()), 1.0);
     st.counters["kinematics_us"] = percentile(kin, 0.5);
