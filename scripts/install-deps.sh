@@ -2,7 +2,9 @@
 # Installs every Debian package ramo needs that is not yet installed.
 # Usage: scripts/install-deps.sh [--cross]   (--cross adds the aarch64 cross toolchain,
 # qemu-user and the :arm64 -dev packages the cross build links against)
-# Nothing is downloaded from anywhere but the configured Debian archive.
+# Nothing is downloaded from anywhere but the configured Debian archive (the report page's
+# three.js / uPlot / esbuild / playwright-core come from the npm registry at build time,
+# pinned by host-sim/report/package-lock.json).
 set -euo pipefail
 
 host_pkgs=(
@@ -12,6 +14,7 @@ host_pkgs=(
   liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev libnanoflann-dev
   can-utils python3 python3-can clang libclang-rt-14-dev
+  nodejs npm chromium
 )
 cross_pkgs=(
   g++-aarch64-linux-gnu qemu-user
