@@ -14,7 +14,7 @@ host_pkgs=(
   liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev libnanoflann-dev
   can-utils python3 python3-can clang libclang-rt-14-dev
-  nodejs npm chromium
+  chromium
 )
 cross_pkgs=(
   g++-aarch64-linux-gnu qemu-user
@@ -40,6 +40,12 @@ if [ "$cross" -eq 1 ]; then
     updated=0
   fi
   want+=("${cross_pkgs[@]}")
+fi
+
+# Node.js and npm: the machine's own (NodeSource 20 on the cabinet-build image) when there
+# is one; Debian's would replace it with 18, too old for playwright-core.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  want+=(nodejs npm)
 fi
 
 missing=()
