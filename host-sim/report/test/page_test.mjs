@@ -26,8 +26,10 @@ const outDir = path.resolve(opt('--out-dir', 'report_page_test'));
 const modules = path.resolve(opt('--modules', path.join(here, '..', 'node_modules')));
 const embedTool = opt('--embed-tool', null);
 
-// Chromium: --chromium, $RAMO_CHROMIUM, then the Debian paths. Missing => SKIP, never a pass.
-const candidates = [opt('--chromium', null), process.env.RAMO_CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser'].filter(Boolean);
+// Chromium: --chromium or $RAMO_CHROMIUM, else the Debian paths. Missing => SKIP, never a pass.
+// An explicit choice is the only candidate.
+const explicit = opt('--chromium', null) || process.env.RAMO_CHROMIUM;
+const candidates = explicit ? [explicit] : ['/usr/bin/chromium', '/usr/bin/chromium-browser'];
 const chromiumPath = candidates.find((p) => fs.existsSync(p));
 if (!chromiumPath) {
   console.log(`SKIP: no Chromium found (tried ${candidates.join(', ')}); install Debian's \`chromium\` package to run the report page test`);
