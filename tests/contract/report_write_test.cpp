@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "ramo/sim/report.hpp"
 
@@ -50,7 +51,7 @@ std::string readFile(const std::filesystem::path& p) {
 
 std::filesystem::path tempDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() / (std::string("ramo_report_test_") + info->name());
+  auto dir = std::filesystem::temp_directory_path() / (std::string("ramo_report_test_") + info->name() + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
