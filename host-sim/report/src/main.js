@@ -183,7 +183,7 @@ class Replay {
     this.count = this.t.length;
     this.layers = {};
 
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0xf4f6f8, 1);
     container.appendChild(this.renderer.domElement);

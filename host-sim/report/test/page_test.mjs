@@ -49,6 +49,17 @@ if (embedTool) {
     execFileSync(embedTool, [json, html], { stdio: 'inherit' });
     pages.push({ name: v.name, html, minimal: v.flag.length > 0 });
   }
+  // malformed and missing pieces everywhere: must load without an error
+  const edge = {
+    frames: { t: [0, 0.1], links: [null, [[0, 0, 0], [0, 0, 0.3], null, [0.2, 0, 0.3]]], state: [null, 'X'],
+      hand: [null, [1, 'a', 2]], obstacles: [[{ shape: 'box', size: [1] }, { shape: 'torus' }], null], tool_hull: [[[0, 0, 0, -1]], 7] },
+    plots: { t: [0, 1, null, 2], s: [null, null], tool: [[1, 2]], chi_lm: [[1, null, 3, 4]], qp_iterations: 'x' },
+    scene: { object: { shape: 'cylinder', size: [0.03, 0.1] }, boxes: [{ size: [1, 1, 1] }, null], cloud: [[0, 0], [1, 1, 1]] },
+    metrics: { expected_met: false, faults: [{ t: 1, kind: 'bus_off' }] }, expected: { outcome: 'safe_stop' },
+  };
+  fs.writeFileSync(path.join(outDir, 'edge.json'), JSON.stringify(edge));
+  execFileSync(embedTool, [path.join(outDir, 'edge.json'), path.join(outDir, 'edge.html')], { stdio: 'inherit' });
+  pages.push({ name: 'edge', html: path.join(outDir, 'edge.html'), edge: true });
 }
 if (!pages.length) { console.error('page_test: nothing to test (give --embed-tool or --html)'); process.exit(2); }
 
@@ -75,6 +86,15 @@ try {
     await page.waitForFunction(() => window.ramoReport && window.ramoReport.ready, null, { timeout: 20000 });
     const info = await page.evaluate(() => ({ frames: window.ramoReport.frameCount, plots: window.ramoReport.plotCount,
       webgl: !!document.querySelector('#viewer canvas') && !!document.querySelector('#viewer canvas').getContext('webgl2') }));
+    if (p.edge) {
+      check(p.name, /NOT MET/.test(await page.locator('#verdict').textContent()), 'the header shows NOT MET');
+      await page.locator('#slider').focus();
+      await page.keyboard.press('End');
+      check(p.name, (await page.locator('#state-label').textContent()) === 'X', 'the slider reaches the last frame');
+      check(p.name, errors.length === 0, `no console or page errors${errors.length ? ':\n    ' + errors.join('\n    ') : ''}`);
+      await page.close();
+      continue;
+    }
     check(p.name, info.webgl, 'the replay has a WebGL canvas');
     const stats0 = await page.evaluate(() => window.ramoReport.pixelStats());
     check(p.name, stats0.drawn > 0.02 * stats0.total, `the 3D canvas is drawn (${stats0.drawn} of ${stats0.total} pixels differ from the background)`);
