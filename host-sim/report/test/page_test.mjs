@@ -9,7 +9,7 @@
 // --embed-tool: a program `EXE data.json out.html` (the C++ writeReport()); with it the test
 //   writes the two sample data sets (sample_data.mjs: full and --minimal), embeds them and
 //   checks both pages. --html: check existing pages as they are.
-// Exit codes: 0 pass, 1 fail, 77 skip (no chromium found; the reason is printed).
+// Exit codes: 0 pass, 1 fail, 77 skip (no chromium found, or node < 20; the reason is printed).
 import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -33,6 +33,12 @@ const candidates = explicit ? [explicit] : ['/usr/bin/chromium', '/usr/bin/chrom
 const chromiumPath = candidates.find((p) => fs.existsSync(p));
 if (!chromiumPath) {
   console.log(`SKIP: no Chromium found (tried ${candidates.join(', ')}); install Debian's \`chromium\` package to run the report page test`);
+  process.exit(kSkip);
+}
+
+// playwright-core 1.65 needs node >= 20 (Debian 12's own nodejs is 18).
+if (Number(process.versions.node.split('.')[0]) < 20) {
+  console.log(`SKIP: node ${process.versions.node} is too old for playwright-core (needs >= 20)`);
   process.exit(kSkip);
 }
 
