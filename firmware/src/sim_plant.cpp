@@ -1,10 +1,12 @@
 #include "ramo/firmware/sim_plant.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ramo::firmware {
 
-SimPlant::SimPlant(const config::BusConfig& bus, const std::map<std::string, double>& initial_rad, hal::VirtualFaults faults) {
+SimPlant::SimPlant(const config::BusConfig& bus, const std::map<std::string, double>& initial_rad, hal::VirtualFaults faults,
+                   const SimPlantOptions& options) {
   for (std::size_t b = 0; b < bus.buses.size(); ++b) {
     const config::BusEntry& e = bus.buses[b];
     Bus vb;
@@ -12,12 +14,14 @@ SimPlant::SimPlant(const config::BusConfig& bus, const std::map<std::string, dou
     vb.firmware = &vb.medium->attach(e.interface);
     vb.plant = &vb.medium->attach(e.interface + "_plant");
     buses_.push_back(std::move(vb));
+    interfaces_.push_back(e.interface);
     for (const config::DriveEntry& d : e.drives) {
       hal::SimDriveConfig s;
       s.node_id = d.drive.node_id;
       s.cycle_period_us = d.drive.cycle_period_us;
       const auto it = initial_rad.find(d.joint);
       s.initial_counts = d.drive.scale.toCounts(it == initial_rad.end() ? 0.0 : it->second);
+      if (options.drive_lag_s > 0.0) s.lag_fraction = std::min(1.0, bus.cycle_period_s / options.drive_lag_s);
       sims_.push_back({d.joint, b, d.drive.scale, std::make_unique<hal::SimulatedCia402Drive>(s)});
     }
   }
@@ -34,6 +38,13 @@ const SimPlant::Sim& SimPlant::find(const std::string& joint) const {
     if (s.joint == joint) return s;
   }
   throw std::invalid_argument("SimPlant: no drive for joint " + joint);
+}
+
+int SimPlant::busIndex(const std::string& interface) const {
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    if (interfaces_[i] == interface) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 hal::SimulatedCia402Drive& SimPlant::drive(const std::string& joint) { return *find(joint).drive; }

@@ -1,5 +1,7 @@
 #include "ramo/hal/sim_drive.hpp"
 
+#include <cmath>
+
 namespace ramo::hal {
 namespace {
 constexpr std::uint32_t kAbortNoObject = 0x06020000u;
@@ -135,13 +137,16 @@ void SimulatedCia402Drive::onSync(TxBatch& out) {
     applyControlword(controlword_);
   }
   if (state_ == DriveState::kOperationEnabled) {
-    if (config_.max_step_counts <= 0) {
-      position_ = target_;
-    } else {
-      const std::int64_t d = static_cast<std::int64_t>(target_) - position_;
-      const std::int64_t m = config_.max_step_counts;
-      position_ = static_cast<std::int32_t>(position_ + (d > m ? m : (d < -m ? -m : d)));
+    std::int64_t d = static_cast<std::int64_t>(target_) - position_;
+    if (config_.lag_fraction > 0.0 && config_.lag_fraction < 1.0 && d != 0) {
+      const std::int64_t lag = std::llround(static_cast<double>(d) * config_.lag_fraction);
+      d = lag != 0 ? lag : (d > 0 ? 1 : -1);
     }
+    if (config_.max_step_counts > 0) {
+      const std::int64_t m = config_.max_step_counts;
+      d = d > m ? m : (d < -m ? -m : d);
+    }
+    position_ = static_cast<std::int32_t>(position_ + d);
   }
   const std::uint8_t node = config_.node_id;
   if (tpdo1_valid_ && tpdo1_entries_ == 2) push(out, encodeTpdo1(node, Tpdo1{statusword(), position_}));

@@ -17,10 +17,16 @@
 
 namespace ramo::firmware {
 
+/// Plant parameters beyond the bus file.
+struct SimPlantOptions {
+  double drive_lag_s = 0.0;  ///< first-order following lag time constant of every drive, s (0: none)
+};
+
 class SimPlant final : public CycleHook {
  public:
   /// `initial_rad`: power-on joint positions by URDF joint name (missing: 0).
-  SimPlant(const config::BusConfig& bus, const std::map<std::string, double>& initial_rad, hal::VirtualFaults faults = {});
+  SimPlant(const config::BusConfig& bus, const std::map<std::string, double>& initial_rad, hal::VirtualFaults faults = {},
+           const SimPlantOptions& options = {});
 
   /// The application's side of each bus, in bus.yaml order.
   [[nodiscard]] std::vector<hal::CanBus*> firmwareBuses();
@@ -33,6 +39,14 @@ class SimPlant final : public CycleHook {
   [[nodiscard]] hal::VirtualBus& firmwareBus(std::size_t i) { return *buses_[i].firmware; }
   /// Injects a drive fault: EMCY `code` and Fault state.
   void injectFault(const std::string& joint, std::uint16_t code);
+  /// Index of the bus with this interface name in bus.yaml order, or -1.
+  [[nodiscard]] int busIndex(const std::string& interface) const;
+  /// Sends a frame from the plant's node of bus `i` (sensors, e.g. skin frames). No allocation.
+  void sendFromPlant(std::size_t i, const hal::CanFrame& f) { static_cast<void>(buses_[i].plant->send(f)); }
+  /// Changes the fault injection of bus `i`'s medium (drop rate etc.; reseeded from faults.seed).
+  void setBusFaults(std::size_t i, const hal::VirtualFaults& faults) { buses_[i].medium->setFaults(faults); }
+  /// Number of buses.
+  [[nodiscard]] std::size_t busCount() const { return buses_.size(); }
 
  private:
   struct Sim {
@@ -47,6 +61,7 @@ class SimPlant final : public CycleHook {
     hal::VirtualBus* plant = nullptr;
   };
   std::vector<Bus> buses_;
+  std::vector<std::string> interfaces_;
   std::vector<Sim> sims_;
   bool powered_ = false;
   [[nodiscard]] const Sim& find(const std::string& joint) const;

@@ -18,6 +18,9 @@ struct SimDriveConfig {
   std::int32_t initial_counts = 0;        ///< position at power-on
   /// Counts the position moves towards the target per SYNC at most (0 = jumps to it).
   std::int32_t max_step_counts = 0;
+  /// First-order following lag: each SYNC the position moves this fraction of the way to
+  /// the target (at least one count), i.e. dt / tau for a time constant tau. 0 or >= 1: no lag.
+  double lag_fraction = 0.0;
 };
 
 class SimulatedCia402Drive {

@@ -1,0 +1,61 @@
+// ramo sim SCENARIO.yaml [--out DIR] [--realtime] [--quiet]
+#include <unistd.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "ramo/sim/simulator.hpp"
+
+namespace ramo::cli {
+namespace {
+
+struct SimCliOptions {
+  std::string scenario, out;
+  bool realtime = false, quiet = false;
+};
+
+int runSim(const SimCliOptions& o) {
+  const sim::Scenario sc = sim::loadScenario(o.scenario);  // ConfigError -> exit 2 (main)
+  sim::SimOptions so;
+  so.out_dir = o.out.empty() ? sim::defaultOutDir(sc) : o.out;
+  so.realtime = o.realtime;
+  so.progress = !o.quiet && isatty(STDERR_FILENO) != 0;
+  const sim::SimResult r = sim::runScenario(sc, so);
+  if (!o.quiet) {
+    std::cout << "scenario " << r.scenario << ": " << (r.goal_reached ? "goal reached" : "goal not reached");
+    if (r.time_to_goal_s) std::cout << " at " << *r.time_to_goal_s << " s";
+    std::cout << ", final state " << r.final_state;
+    if (!r.faults.empty()) {
+      std::cout << " (faults:";
+      for (const std::string& f : r.faults) std::cout << " " << f << ";";
+      std::cout << ")";
+    }
+    std::cout << "\n  min clearance " << r.min_clearance_m << " m, final position error " << r.final_position_error_m
+              << " m, orientation error " << r.final_orientation_error_rad << " rad, QP fallbacks " << r.qp_fallbacks
+              << "\n  " << r.cycles << " cycles, " << r.sim_time_s << " s simulated in " << r.wall_time_s << " s ("
+              << r.real_time_factor << "x real time)\n";
+    std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json)\n";
+    std::cout << "report: " << so.out_dir << "/report.html\n";
+  }
+  if (!r.expected_met) {
+    for (const std::string& u : r.unmet) std::cerr << "ramo sim: expectation not met: " << u << "\n";
+    return kExitFailed;
+  }
+  if (!o.quiet) std::cout << "expected outcome met\n";
+  return kExitOk;
+}
+
+void addSimCommand(CLI::App& app, Runner& run) {
+  auto opts = std::make_shared<SimCliOptions>();
+  CLI::App* cmd = app.add_subcommand("sim", "run a scenario on the simulated plant (docs/scenario-format.md)");
+  cmd->add_option("scenario", opts->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", opts->out, "output directory (default out/<scenario name>)");
+  cmd->add_flag("--realtime", opts->realtime, "pace the simulation to the wall clock");
+  cmd->add_flag("--quiet", opts->quiet, "no progress bar and no summary");
+  cmd->callback([&run, opts] { run = [opts] { return runSim(*opts); }; });
+}
+
+const CommandRegistrar kRegisterSim(addSimCommand);
+
+}  // namespace
+}  // namespace ramo::cli

@@ -1,0 +1,59 @@
+#pragma once
+/// host-sim: runs the firmware application (supervisor, cycle executor, controller, HAL
+/// codecs: ramo::firmware::Application<D>) against the simulated plant of a scenario
+/// (docs/scenario-format.md) on a simulated clock, deterministically, and writes
+/// signals.csv, bus.log, metrics.json and report_data.json (docs/report-data.md).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ramo/sim/scenario.hpp"
+
+namespace ramo::sim {
+
+struct SimOptions {
+  std::string out_dir;    ///< where the files go ("" = write nothing)
+  bool realtime = false;  ///< pace the simulated clock to the wall clock
+  bool progress = false;  ///< a progress bar on stderr
+};
+
+struct SimResult {
+  std::string scenario, out_dir;
+  bool goal_reached = false;
+  std::optional<double> time_to_goal_s;   ///< sim time of the supervisor's Done
+  std::optional<double> time_to_stop_s;   ///< sim time the supervisor entered SafeStop (or Stopped)
+  double final_position_error_m = 0.0;    ///< |tool - goal| at the end (tool from the drives' positions)
+  double final_orientation_error_rad = 0.0;
+  double min_clearance_m = 0.0;           ///< ground truth: tool hull vs scene solids, obstacles, hand (not the object)
+  double max_joint_velocity_ratio = 0.0;  ///< max over cycles and joints of |q̇ measured| / URDF limit
+  int qp_fallbacks = 0;                   ///< cycles whose command was the controller's fallback
+  std::uint64_t cycles = 0;
+  double max_step_us = 0.0;               ///< wall clock, worst application cycle (not deterministic)
+  std::vector<std::string> faults;        ///< supervisor fault reasons (fwFaultText)
+  std::string final_state;
+  bool expected_met = false;
+  std::vector<std::string> unmet;         ///< one line per expectation that failed
+  double sim_time_s = 0.0, wall_time_s = 0.0, real_time_factor = 0.0;
+  // skin (issue 9's open item: skin frames from the plant)
+  std::uint64_t skin_frames_sent = 0;
+  double min_skin_true_m = 0.0;        ///< smallest distance the plant's cells measured (ground truth, m)
+  double min_skin_controller_m = 0.0;  ///< smallest valid skin distance in the controller's inputs (m)
+  int skin_rows_max = 0;               ///< most skin rows in one QP
+  std::uint64_t cloud_frames = 0;
+  int cloud_points = 0;                ///< points of the last cloud
+  std::string metrics_json;            ///< the content of metrics.json
+  std::string report_data_json;        ///< the content of report_data.json
+};
+
+/// Runs a loaded scenario. Throws config::ConfigError for inputs that do not fit together
+/// (task/bus/deployment counts, names in faults, unreachable initial pose).
+[[nodiscard]] SimResult runScenario(const Scenario& scenario, const SimOptions& options = {});
+/// loadScenario() + runScenario().
+[[nodiscard]] SimResult runScenarioFile(const std::string& path, const SimOptions& options = {});
+/// The report data JSON (schema: docs/report-data.md) of a run, for the report writer.
+[[nodiscard]] std::string reportDataJson(const SimResult& result);
+/// Default output directory of a scenario: out/<name>.
+[[nodiscard]] std::string defaultOutDir(const Scenario& scenario);
+
+}  // namespace ramo::sim

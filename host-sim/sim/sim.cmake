@@ -1,0 +1,7 @@
+# ramo_sim — the host simulator library (issue 10): scenarios, the simulated plant and
+# sensors around ramo::firmware::Application, outputs (docs/scenario-format.md).
+file(GLOB RAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/src/*.cpp)
+add_library(ramo_sim ${RAMO_SIM_SOURCES})
+add_library(ramo::sim ALIAS ramo_sim)
+target_include_directories(ramo_sim PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
+target_link_libraries(ramo_sim PUBLIC ramo_firmware ramo::config PRIVATE nlohmann_json::nlohmann_json ramo::options)

@@ -1,0 +1,185 @@
+#include "ramo/sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ramo::sim {
+
+namespace {
+constexpr double kPiD = 3.14159265358979323846;
+
+Vec3 boxClosestOutside(const Vec3& half, const Vec3& local) { return local.cwiseMax(-half).cwiseMin(half); }
+}  // namespace
+
+Vec3 pathPosition(const std::vector<Waypoint>& path, double t) {
+  if (path.empty()) return Vec3::Zero();
+  if (t <= path.front().t) return path.front().position;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (t <= path[i].t) {
+      const double a = (t - path[i - 1].t) / (path[i].t - path[i - 1].t);
+      return (1.0 - a) * path[i - 1].position + a * path[i].position;
+    }
+  }
+  return path.back().position;
+}
+
+bool visibleAt(const MovingSolid& m, double t) { return t >= m.visible_from && t <= m.visible_to; }
+
+Pose objectPoseAt(const Pose& start, const std::vector<ObjectMove>& moves, double t) {
+  Pose cur = start;
+  for (const ObjectMove& m : moves) {
+    if (t < m.t) break;
+    const double a = m.duration > 0.0 ? std::min(1.0, (t - m.t) / m.duration) : 1.0;
+    Pose next;
+    next.p = (1.0 - a) * cur.p + a * m.pose.p;
+    const Eigen::Quaterniond q0(cur.R), q1(m.pose.R);
+    next.R = q0.slerp(a, q1).toRotationMatrix();
+    cur = next;
+  }
+  return cur;
+}
+
+double signedDistance(const PlacedSolid& s, const Vec3& p) {
+  const Vec3 l = s.pose.R.transpose() * (p - s.pose.p);
+  switch (s.shape.kind) {
+    case ShapeKind::kSphere: return l.norm() - s.shape.size.x();
+    case ShapeKind::kBox: {
+      const Vec3 half = s.shape.size / 2.0;
+      const Vec3 q = l.cwiseAbs() - half;
+      const double outside = q.cwiseMax(0.0).norm();
+      const double inside = std::min(q.maxCoeff(), 0.0);
+      return outside + inside;
+    }
+    case ShapeKind::kCylinder: {
+      const double r = s.shape.size.x(), h = s.shape.size.y() / 2.0;
+      const double dr = std::hypot(l.x(), l.y()) - r, dz = std::abs(l.z()) - h;
+      const double outside = std::hypot(std::max(dr, 0.0), std::max(dz, 0.0));
+      return outside + std::min(std::max(dr, dz), 0.0);
+    }
+  }
+  return 0.0;
+}
+
+Vec3 closestPoint(const PlacedSolid& s, const Vec3& p) {
+  const Vec3 l = s.pose.R.transpose() * (p - s.pose.p);
+  Vec3 c = l;
+  switch (s.shape.kind) {
+    case ShapeKind::kSphere: {
+      const double n = l.norm();
+      c = n > 1e-12 ? Vec3(l * (s.shape.size.x() / n)) : Vec3(0.0, 0.0, s.shape.size.x());
+      if (n < s.shape.size.x()) c = l;
+      break;
+    }
+    case ShapeKind::kBox: c = boxClosestOutside(s.shape.size / 2.0, l); break;
+    case ShapeKind::kCylinder: {
+      const double r = s.shape.size.x(), h = s.shape.size.y() / 2.0;
+      const double rr = std::hypot(l.x(), l.y());
+      c.z() = std::clamp(l.z(), -h, h);
+      if (rr > r) {
+        c.x() = l.x() * r / rr;
+        c.y() = l.y() * r / rr;
+      }
+      break;
+    }
+  }
+  return s.pose * c;
+}
+
+double cellDistance(const PlacedSolid& s, const Vec3& origin, const Vec3& n, double fov) {
+  // Ray march by sphere tracing on the signed distance: exact for convex solids.
+  double t = 0.0;
+  for (int it = 0; it < 64; ++it) {
+    const double d = signedDistance(s, origin + t * n);
+    if (d < 1e-4) return t;
+    t += d;
+    if (t > 5.0) break;
+  }
+  const Vec3 c = closestPoint(s, origin);
+  const Vec3 v = c - origin;
+  const double d = v.norm();
+  if (d < 1e-9) return 0.0;
+  const double cosang = v.dot(n) / d;
+  if (cosang >= std::cos(fov)) return d;
+  return -1.0;
+}
+
+double sampledArea(const Shape& s) {
+  switch (s.kind) {
+    case ShapeKind::kSphere: return 4.0 * kPiD * s.size.x() * s.size.x();
+    case ShapeKind::kBox: return 2.0 * (s.size.x() * s.size.y() + s.size.x() * s.size.z() + s.size.y() * s.size.z());
+    case ShapeKind::kCylinder: return 2.0 * kPiD * s.size.x() * (s.size.x() + s.size.y());
+  }
+  return 0.0;
+}
+
+void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19937_64& rng, std::vector<Vec3>& out) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto count = [&](double area) {
+    const double x = area * density;
+    int n = static_cast<int>(x);
+    if (u(rng) * 0.5 + 0.5 < x - n) ++n;  // stochastic rounding
+    return n;
+  };
+  auto emit = [&](const Vec3& local) {
+    Vec3 w = s.pose * local;
+    if (sigma > 0.0) w += sigma * Vec3(g(rng), g(rng), g(rng));
+    out.push_back(w);
+  };
+  const Vec3 down_local = s.pose.R.transpose() * Vec3(0.0, 0.0, -1.0);
+  auto facesDown = [&](const Vec3& normal_local) { return normal_local.dot(down_local) > 0.7; };
+  switch (s.shape.kind) {
+    case ShapeKind::kSphere: {
+      const double r = s.shape.size.x();
+      const int n = count(sampledArea(s.shape));
+      for (int i = 0; i < n; ++i) {
+        Vec3 v(g(rng), g(rng), g(rng));
+        if (v.norm() < 1e-9) continue;
+        v.normalize();
+        if (v.dot(down_local) > 0.7) continue;
+        emit(r * v);
+      }
+      break;
+    }
+    case ShapeKind::kBox: {
+      const Vec3 h = s.shape.size / 2.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+        const double area = s.shape.size[a1] * s.shape.size[a2];
+        for (double sign : {1.0, -1.0}) {
+          Vec3 normal = Vec3::Zero();
+          normal[axis] = sign;
+          if (facesDown(normal)) continue;
+          const int n = count(area);
+          for (int i = 0; i < n; ++i) {
+            Vec3 l;
+            l[axis] = sign * h[axis];
+            l[a1] = h[a1] * u(rng);
+            l[a2] = h[a2] * u(rng);
+            emit(l);
+          }
+        }
+      }
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const double r = s.shape.size.x(), hh = s.shape.size.y() / 2.0;
+      const int n_side = count(2.0 * kPiD * r * s.shape.size.y());
+      for (int i = 0; i < n_side; ++i) {
+        const double a = kPiD * u(rng);
+        emit(Vec3(r * std::cos(a), r * std::sin(a), hh * u(rng)));
+      }
+      for (double sign : {1.0, -1.0}) {
+        if (facesDown(Vec3(0.0, 0.0, sign))) continue;
+        const int n = count(kPiD * r * r);
+        for (int i = 0; i < n; ++i) {
+          const double a = kPiD * u(rng), rr = r * std::sqrt(0.5 * u(rng) + 0.5);
+          emit(Vec3(rr * std::cos(a), rr * std::sin(a), sign * hh));
+        }
+      }
+      break;
+    }
+  }
+}
+
+}  // namespace ramo::sim

@@ -1,0 +1,811 @@
+#include "ramo/sim/simulator.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "ramo/config/bus_loader.hpp"
+#include "ramo/config/task_loader.hpp"
+#include "ramo/firmware/application.hpp"
+#include "ramo/firmware/sim_plant.hpp"
+#include "ramo/firmware/supervisor.hpp"
+#include "ramo/hal/recording_bus.hpp"
+#include "ramo/hal/skin.hpp"
+#include "ramo/sim/scene.hpp"
+
+namespace ramo::sim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Json = nlohmann::json;
+
+/// Fast, locale-free, deterministic CSV writer (shortest round-trip doubles).
+class CsvWriter {
+ public:
+  explicit CsvWriter(const std::string& path) {
+    if (!path.empty()) f_ = std::fopen(path.c_str(), "wb");
+    buf_.resize(1 << 20);
+  }
+  ~CsvWriter() {
+    flush();
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  [[nodiscard]] bool ok() const { return f_ != nullptr; }
+  void num(double v) {
+    sep();
+    if (!std::isfinite(v)) {
+      text(std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
+      return;
+    }
+    if (v == 0.0) v = 0.0;  // no "-0"
+    reserve(32);
+    const auto r = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size(), v);
+    used_ = static_cast<std::size_t>(r.ptr - buf_.data());
+  }
+  void integer(long long v) {
+    sep();
+    reserve(24);
+    const auto r = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size(), v);
+    used_ = static_cast<std::size_t>(r.ptr - buf_.data());
+  }
+  void str(const char* s) {
+    sep();
+    text(s);
+  }
+  void endLine() {
+    reserve(1);
+    buf_[used_++] = '\n';
+    first_ = true;
+    if (used_ > buf_.size() / 2) flush();
+  }
+  void flush() {
+    if (f_ != nullptr && used_ > 0) std::fwrite(buf_.data(), 1, used_, f_);
+    used_ = 0;
+  }
+
+ private:
+  void sep() {
+    if (!first_) {
+      reserve(1);
+      buf_[used_++] = ',';
+    }
+    first_ = false;
+  }
+  void text(const char* s) {
+    for (; *s != '\0'; ++s) {
+      reserve(1);
+      buf_[used_++] = *s;
+    }
+  }
+  void reserve(std::size_t n) {
+    if (used_ + n >= buf_.size()) flush();
+  }
+  std::FILE* f_ = nullptr;
+  std::vector<char> buf_;
+  std::size_t used_ = 0;
+  bool first_ = true;
+};
+
+Json poseJson(const Pose& p) {
+  const Eigen::Quaterniond q(p.R);
+  return Json::array({p.p.x(), p.p.y(), p.p.z(), q.w(), q.x(), q.y(), q.z()});
+}
+Json vec3Json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json numOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json shapeSize(const Shape& s) {
+  switch (s.kind) {
+    case ShapeKind::kSphere: return Json::array({s.size.x()});
+    case ShapeKind::kCylinder: return Json::array({s.size.x(), s.size.y()});
+    case ShapeKind::kBox: return vec3Json(s.size);
+  }
+  return Json::array();
+}
+Json solidJson(const Shape& s, const Pose& p, const std::string& name) {
+  Json j = {{"shape", toString(s.kind)}, {"size", shapeSize(s)}, {"pose", poseJson(p)}};
+  if (!name.empty()) j["name"] = name;
+  return j;
+}
+
+/// Damped least squares on the tool pose from `q` (start-up). Returns the residual norm.
+template <int NJ>
+double solveToolIk(const Chain<NJ>& chain, const Vec3& p, const Mat3& R, Eigen::Matrix<double, NJ, 1>& q) {
+  ChainData<NJ> data;
+  typename Chain<NJ>::Jacobian J;
+  double err = kInf;
+  for (int it = 0; it < 500; ++it) {
+    forwardKinematics(chain, data, q);
+    Eigen::Matrix<double, 6, 1> e;
+    e.template head<3>() = p - data.tool.p;
+    e.template tail<3>() = so3::log(R * data.tool.R.transpose());
+    err = e.norm();
+    if (err < 1e-10) break;
+    toolJacobian(data, chain, J);
+    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
+    q += J.transpose() * A.ldlt().solve(e);
+  }
+  return err;
+}
+
+/// The scene at one instant: every solid that can be seen or touched.
+struct SceneNow {
+  std::vector<PlacedSolid> solids;  ///< static + visible moving + hand (hand last when present)
+  bool hand_present = false;
+  Vec3 hand = Vec3::Zero();
+};
+
+class World {
+ public:
+  World(const Scenario& s, const Pose& object0, const Shape& object_shape, const Pose& object_local)
+      : s_(s), object0_(object0), object_shape_(object_shape), object_local_(object_local) {}
+
+  [[nodiscard]] Pose object(double t) const { return objectPoseAt(object0_, s_.object_moves, t); }
+  [[nodiscard]] PlacedSolid objectSolid(double t) const {
+    return {object_shape_, object(t) * object_local_, s_.cloud.include_object, false};
+  }
+
+  void at(double t, SceneNow& out) const {
+    out.solids.clear();
+    for (const SceneSolid& so : s_.solids) out.solids.push_back({so.shape, so.pose, so.in_cloud, false});
+    for (const MovingSolid& m : s_.obstacles) {
+      if (!visibleAt(m, t)) continue;
+      out.solids.push_back({m.shape, Pose{m.R, pathPosition(m.path, t)}, m.in_cloud, m.on_skin});
+    }
+    out.hand_present = false;
+    if (s_.hand && visibleAt(*s_.hand, t)) {
+      out.hand = pathPosition(s_.hand->path, t);
+      out.hand_present = true;
+      out.solids.push_back({s_.hand->shape, Pose{Mat3::Identity(), out.hand}, s_.hand->in_cloud, true});
+    }
+  }
+
+ private:
+  const Scenario& s_;
+  Pose object0_;
+  Shape object_shape_;
+  Pose object_local_;
+};
+
+std::string faultList(std::uint32_t faults, std::vector<std::string>& out) {
+  std::string all;
+  for (int b = 0; b < firmware::fw_fault::kCount; ++b) {
+    const std::uint32_t bit = 1u << static_cast<unsigned>(b);
+    if ((faults & bit) != 0u) {
+      out.emplace_back(firmware::fwFaultText(bit));
+      all += (all.empty() ? "" : ", ") + out.back();
+    }
+  }
+  return all;
+}
+
+template <class D>
+void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
+  using App = firmware::Application<D>;
+  using VecJ = typename App::VecJ;
+  constexpr int kJ = D::kJoints;
+  constexpr int kM = D::kLatent;
+  constexpr int kH = D::kBumps;
+  constexpr int kT = D::kToolDofs;
+  using Ctl = Controller<D>;
+
+  // ---- start-up: files, names, initial state -------------------------------------------
+  std::unique_ptr<config::Task<D>> task = config::loadTask<D>(sc.task_file);
+  if (!sc.robot_file.empty() && std::filesystem::weakly_canonical(sc.robot_file) !=
+                                    std::filesystem::weakly_canonical(task->description.urdf)) {
+    throw config::ConfigError(sc.file, 0, "robot '" + sc.robot_file + "' is not the URDF of the task (" +
+                                              task->description.urdf + ")");
+  }
+  const config::BusConfig bus = config::loadAndCheckBusConfig(sc.bus_file);
+  const Chain<kJ> chain = task->chain;
+  std::vector<std::string> names;
+  for (const JointDescription& j : chain.description.joints) names.push_back(j.name);
+  for (const FaultEvent& f : sc.faults) {
+    if (!f.joint.empty() && bus.findJoint(f.joint) == nullptr) {
+      throw config::ConfigError(sc.file, f.line, "fault: joint '" + f.joint + "' has no drive in " + bus.file);
+    }
+    if (!f.bus.empty() && bus.findInterface(f.bus) == nullptr) {
+      throw config::ConfigError(sc.file, f.line, "fault: no bus with interface '" + f.bus + "' in " + bus.file);
+    }
+  }
+  VecJ q0 = VecJ::Zero();
+  if (!sc.initial_joints.empty()) {
+    if (static_cast<int>(sc.initial_joints.size()) != kJ) {
+      throw config::ConfigError(sc.file, sc.initial_line, "initial.joints: " + std::to_string(sc.initial_joints.size()) +
+                                                              " values, the chain has " + std::to_string(kJ) + " joints");
+    }
+    for (int j = 0; j < kJ; ++j) q0[j] = sc.initial_joints[static_cast<std::size_t>(j)];
+  } else {
+    VecJ seed;
+    if (sc.ik_seed.empty()) {
+      seed.setZero();
+      if (kJ == 6) seed << 0.3, -1.9, 1.9, -1.571, -1.571, 0.0;
+    } else {
+      if (static_cast<int>(sc.ik_seed.size()) != kJ) {
+        throw config::ConfigError(sc.file, sc.initial_line, "initial.seed: " + std::to_string(sc.ik_seed.size()) +
+                                                                " values, the chain has " + std::to_string(kJ) + " joints");
+      }
+      for (int j = 0; j < kJ; ++j) seed[j] = sc.ik_seed[static_cast<std::size_t>(j)];
+    }
+    const Mat3 R0 = sc.initial_tool_orientation ? *sc.initial_tool_orientation : task->description.manifold.initial_tool_orientation;
+    q0 = seed;
+    if (solveToolIk<kJ>(chain, *sc.initial_tool_position, R0, q0) > 1e-6) {
+      throw config::ConfigError(sc.file, sc.initial_line, "initial.tool_position: no joint solution found from the seed");
+    }
+  }
+  for (int j = 0; j < kJ; ++j) {
+    if (q0[j] < chain.lower[j] || q0[j] > chain.upper[j]) {
+      throw config::ConfigError(sc.file, sc.initial_line, "initial: joint " + names[static_cast<std::size_t>(j)] +
+                                                              " outside its URDF limits");
+    }
+  }
+  // Object: pose and solid.
+  const Pose object0 = sc.object_pose ? *sc.object_pose : task->object_pose;
+  Shape object_shape;
+  Pose object_local;
+  if (sc.object_shape) {
+    object_shape = *sc.object_shape;
+  } else if (const auto* sph = task->manifold.surface.template get<manifold::Sphere>()) {
+    object_shape = {ShapeKind::kSphere, Vec3(sph->radius, 0, 0)};
+  } else if (const auto* cyl = task->manifold.surface.template get<manifold::CylinderSide>()) {
+    object_shape = {ShapeKind::kCylinder, Vec3(cyl->radius, cyl->height, 0)};
+    object_local.p = Vec3(0, 0, cyl->height / 2);  // the object frame is at the base of the side
+  } else {
+    throw config::ConfigError(sc.file, 0, "object.shape: the task's surface has no default solid; give object.shape");
+  }
+  const World world(sc, object0, object_shape, object_local);
+
+  // Skin: the task's cells on the skin bus.
+  int skin_bus = -1;
+  for (std::size_t b = 0; b < bus.buses.size(); ++b) {
+    if (bus.buses[b].skin && skin_bus < 0) skin_bus = static_cast<int>(b);
+  }
+  const typename Ctl::Config cfg = task->config;
+  const int skin_cells = cfg.skin_count;
+
+  std::map<std::string, double> initial;
+  for (int j = 0; j < kJ; ++j) initial[names[static_cast<std::size_t>(j)]] = q0[j];
+  firmware::SimPlantOptions popt;
+  popt.drive_lag_s = sc.drive_lag_s;
+  firmware::SimPlant plant(bus, initial, {}, popt);
+
+  const bool files = !opt.out_dir.empty();
+  if (files) std::filesystem::create_directories(opt.out_dir);
+  const std::string dir = files ? opt.out_dir + "/" : std::string();
+  std::unique_ptr<hal::CandumpWriter> log;
+  std::vector<std::unique_ptr<hal::RecordingBus>> recorders;
+  std::vector<hal::CanBus*> buses = plant.firmwareBuses();
+  if (files) {
+    log = std::make_unique<hal::CandumpWriter>(dir + "bus.log", std::size_t{4} << 20, true);
+    if (!log->isOpen()) throw config::ConfigError(dir + "bus.log", 0, "cannot create the file");
+    for (hal::CanBus*& b : buses) {
+      hal::RecordingOptions ro;
+      ro.direction_suffix = true;
+      recorders.push_back(std::make_unique<hal::RecordingBus>(*b, *log, ro));
+      b = recorders.back().get();
+    }
+  }
+  firmware::FirmwareOptions fo;
+  fo.perception_max_age_s = sc.perception_max_age_s;
+  fo.watchdog_s = 0.0;  // simulated clock: no wake-up lateness
+  const std::string dof_names_first = task->description.manifold.dof_names.empty() ? "" : task->description.manifold.dof_names[0];
+  std::vector<std::string> tool_dof_names;
+  for (std::size_t i = 2; i < task->description.manifold.dof_names.size(); ++i) {
+    tool_dof_names.push_back(task->description.manifold.dof_names[i]);
+  }
+  App app(std::move(task), bus, buses, fo);
+  Ctl& ctl = app.controller();
+  const double dt = app.period();
+
+  // ---- sensors ------------------------------------------------------------------------
+  std::mt19937_64 cloud_rng(sc.cloud.seed), object_rng(sc.object_sensor.seed), skin_rng(sc.skin.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const auto periodCycles = [dt](double rate) { return std::max<std::int64_t>(1, std::llround(1.0 / (rate * dt))); };
+  const std::int64_t cloud_every = periodCycles(sc.cloud.rate_hz);
+  const std::int64_t object_every = periodCycles(sc.object_sensor.rate_hz);
+  const std::int64_t skin_every = periodCycles(sc.skin.rate_hz);
+  const std::int64_t cloud_latency = std::llround(sc.cloud.latency_s / dt);
+  std::vector<Vec3> cloud, cloud_pending, first_cloud;
+  std::int64_t pending_due = -1;
+  SceneNow now;
+  hal::SkinEncoder skin_encoder;
+
+  const auto sampleCloud = [&](double t, std::vector<Vec3>& pts) {
+    pts.clear();
+    world.at(t, now);
+    std::vector<PlacedSolid> seen;
+    for (const PlacedSolid& p : now.solids) {
+      if (p.in_cloud) seen.push_back(p);
+    }
+    if (sc.cloud.include_object) seen.push_back(world.objectSolid(t));
+    double area = 0.0;
+    for (const PlacedSolid& p : seen) area += sampledArea(p.shape);
+    double density = sc.cloud.points_per_m2;
+    if (area * density > sc.cloud.max_points) density = sc.cloud.max_points / area * 0.98;
+    for (const PlacedSolid& p : seen) sampleSurface(p, density, sc.cloud.noise_m, cloud_rng, pts);
+    if (static_cast<int>(pts.size()) > sc.cloud.max_points) pts.resize(static_cast<std::size_t>(sc.cloud.max_points));
+  };
+
+  // ---- outputs ------------------------------------------------------------------------
+  CsvWriter csv(files ? dir + "signals.csv" : std::string());
+  if (files && !csv.ok()) throw config::ConfigError(dir + "signals.csv", 0, "cannot create the file");
+  if (files) {
+    const char* fixed[] = {"t"};
+    csv.str(fixed[0]);
+    for (int j = 0; j < kJ; ++j) csv.str(("q" + std::to_string(j + 1)).c_str());
+    for (int j = 0; j < kJ; ++j) csv.str(("qd" + std::to_string(j + 1)).c_str());
+    csv.str("s");
+    csv.str("sd");
+    for (int i = 0; i < kM; ++i) csv.str(("chi_lm" + std::to_string(i + 1)).c_str());
+    for (int i = 0; i < kH; ++i) csv.str(("chi_N" + std::to_string(i + 1)).c_str());
+    for (int i = 0; i < kH; ++i) csv.str(("chi_B" + std::to_string(i + 1)).c_str());
+    csv.str("u");
+    csv.str("v");
+    for (int i = 0; i < kT; ++i) csv.str(("chi_tool_" + tool_dof_names[static_cast<std::size_t>(i)]).c_str());
+    for (const char* c : {"tool_x", "tool_y", "tool_z", "f_lm_x", "f_lm_y", "f_lm_z", "goal_position_error",
+                          "goal_orientation_error", "min_tool_distance", "min_traj_distance", "min_skin_distance",
+                          "clearance", "qp_status", "qp_iterations", "state"}) {
+      csv.str(c);
+    }
+    csv.endLine();
+  }
+  // report data
+  const std::int64_t frame_every = std::max<std::int64_t>(1, std::llround(1.0 / (30.0 * dt)));
+  const std::int64_t max_cycles = std::llround(sc.duration_s / dt);
+  const std::int64_t plot_every = std::max<std::int64_t>(1, (max_cycles + 1999) / 2000);
+  Json frames = {{"t", Json::array()},         {"links", Json::array()}, {"tool_hull", Json::array()},
+                 {"traj_hull", Json::array()}, {"path", Json::array()},  {"obstacles", Json::array()},
+                 {"hand", Json::array()},      {"object_pose", Json::array()}, {"state", Json::array()},
+                 {"skin_cells", Json::array()}};
+  Json nominal_path = Json::array();
+  Json plots = {{"t", Json::array()},   {"s", Json::array()},    {"sd", Json::array()},
+                {"orientation_error", Json::array()}, {"clearance", Json::array()}, {"qp_iterations", Json::array()}};
+  std::array<Json, 3> p_tool{Json::array(), Json::array(), Json::array()}, p_flm{Json::array(), Json::array(), Json::array()};
+  std::vector<Json> p_lm(kM, Json::array()), p_n(kH, Json::array()), p_b(kH, Json::array());
+
+  // ---- the loop -----------------------------------------------------------------------
+  firmware::SimulatedClock clock;
+  ChainData<kJ> kin;
+  VecJ q_plant = q0, q_prev = q0;
+  double min_clearance = kInf, min_skin_true = kInf, min_skin_ctl = kInf, max_v_ratio = 0.0;
+  int fallbacks = 0, skin_rows_max = 0;
+  std::uint64_t skin_frames = 0, cloud_frames = 0;
+  std::int64_t done_at = -1, stop_at = -1;
+  std::vector<bool> fault_done(sc.faults.size(), false);
+  std::vector<std::int64_t> drop_until(plant.busCount(), -1);
+  const auto wall0 = std::chrono::steady_clock::now();
+  bool nominal_captured = false;
+  std::int64_t k = 0;
+  int last_pct = -1;
+  for (; k < max_cycles; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const std::int64_t now_ns = clock.nowNs();
+    // Faults due now.
+    for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+      const FaultEvent& f = sc.faults[i];
+      if (fault_done[i] || t + 1e-12 < f.t) continue;
+      fault_done[i] = true;
+      switch (f.kind) {
+        case FaultKind::kDropFrames: {
+          const auto b = static_cast<std::size_t>(plant.busIndex(f.bus));
+          hal::VirtualFaults vf;
+          vf.drop_rate = f.drop_rate;
+          vf.seed = 1000 + i;
+          plant.setBusFaults(b, vf);
+          drop_until[b] = f.duration > 0.0 ? k + std::llround(f.duration / dt) : max_cycles + 1;
+          break;
+        }
+        case FaultKind::kSilenceHeartbeat: plant.drive(f.joint).setHeartbeat(false); break;
+        case FaultKind::kSilenceDrive: plant.drive(f.joint).setSilent(true); break;
+        case FaultKind::kDriveFault: plant.injectFault(f.joint, f.emcy_code); break;
+        case FaultKind::kBusOff:
+          plant.firmwareBus(static_cast<std::size_t>(plant.busIndex(f.bus))).forceState(hal::BusState::kBusOff);
+          break;
+      }
+    }
+    for (std::size_t b = 0; b < drop_until.size(); ++b) {
+      if (drop_until[b] >= 0 && k >= drop_until[b]) {
+        plant.setBusFaults(b, {});
+        drop_until[b] = -1;
+      }
+    }
+    // Perception (the producer side, between cycles, stamped on the cycle clock).
+    if (k % object_every == 0) {
+      Pose p = world.object(t);
+      if (sc.object_sensor.position_noise_m > 0.0) {
+        p.p += sc.object_sensor.position_noise_m * Vec3(gauss(object_rng), gauss(object_rng), gauss(object_rng));
+      }
+      if (sc.object_sensor.orientation_noise_rad > 0.0) {
+        p.R = so3::exp(sc.object_sensor.orientation_noise_rad * Vec3(gauss(object_rng), gauss(object_rng), gauss(object_rng))) * p.R;
+      }
+      app.perception().publishObject(p, now_ns);
+    }
+    if (k % cloud_every == 0) {
+      sampleCloud(t, cloud_pending);
+      pending_due = k + cloud_latency;
+    }
+    if (pending_due >= 0 && k >= pending_due) {
+      cloud.swap(cloud_pending);
+      static_cast<void>(app.perception().publishCloud(cloud.data(), static_cast<int>(cloud.size()), now_ns));
+      pending_due = -1;
+      ++cloud_frames;
+      if (first_cloud.empty()) first_cloud = cloud;
+    }
+
+    // One firmware cycle, then the plant (drives) reacts.
+    app.runCycle(clock, &plant);
+
+    // The robot as the drives moved it.
+    for (int j = 0; j < kJ; ++j) q_plant[j] = plant.positionRad(names[static_cast<std::size_t>(j)]);
+    const VecJ qd_plant = (q_plant - q_prev) / dt;
+    q_prev = q_plant;
+    for (int j = 0; j < kJ; ++j) max_v_ratio = std::max(max_v_ratio, std::abs(qd_plant[j]) / chain.velocity_limit[j]);
+    forwardKinematics(chain, kin, q_plant);
+    const double t_after = t + dt;
+    world.at(t_after, now);
+    // Ground-truth clearance of the tool hull (the object is the goal, not an obstacle).
+    double clearance = kInf;
+    for (int i = 0; i < cfg.tool_hull.count; ++i) {
+      const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
+      const Vec3 c = kin.tool * sp.centre;
+      for (const PlacedSolid& so : now.solids) clearance = std::min(clearance, signedDistance(so, c) - sp.radius);
+    }
+    min_clearance = std::min(min_clearance, clearance);
+    // Skin cells: distance along their normal to the hand and the obstacles, sent as skin
+    // frames from the plant's node of the skin bus (the firmware decodes them next cycle).
+    if (skin_bus >= 0 && skin_cells > 0 && (k + 1) % skin_every == 0) {
+      const hal::SkinConfig& skc = bus.buses[static_cast<std::size_t>(skin_bus)].skin->skin;
+      for (int c = 0; c < skin_cells; ++c) {
+        const SkinCellConfig& cell = cfg.skin[static_cast<std::size_t>(c)];
+        const Pose w = kin.body[static_cast<std::size_t>(cell.body)] * cell.offset;
+        const Vec3 n = w.R.col(2);
+        double d = kInf;
+        for (const PlacedSolid& so : now.solids) {
+          if (!so.on_skin) continue;
+          const double m = cellDistance(so, w.p, n, sc.skin.field_of_view_rad);
+          if (m >= 0.0) d = std::min(d, m);
+        }
+        min_skin_true = std::min(min_skin_true, d);
+        if (std::isfinite(d) && sc.skin.noise_m > 0.0) d = std::max(0.0, d + sc.skin.noise_m * gauss(skin_rng));
+        std::uint16_t mm = hal::kSkinNoTarget;
+        std::uint8_t status = 0;
+        if (!std::isfinite(d) || d * 1000.0 > skc.max_mm) {
+          status = hal::skin_status::kNoTarget;
+        } else if (d * 1000.0 < skc.min_mm) {
+          status = hal::skin_status::kSaturated;
+          mm = skc.min_mm;
+        } else {
+          mm = static_cast<std::uint16_t>(std::lround(d * 1000.0));
+        }
+        const auto id = static_cast<std::uint8_t>(skc.first_cell_id + c);
+        plant.sendFromPlant(static_cast<std::size_t>(skin_bus), skin_encoder.encode(id, mm, status));
+        ++skin_frames;
+      }
+    }
+
+    // Signals of this cycle.
+    const auto& out = app.controllerOutputs();
+    const firmware::SupervisorState st = app.state();
+    const bool stepping = st == firmware::SupervisorState::kApproach || st == firmware::SupervisorState::kHold ||
+                          (st == firmware::SupervisorState::kDone && done_at == k);
+    if (st == firmware::SupervisorState::kApproach || st == firmware::SupervisorState::kHold) {
+      if (out.fallback) ++fallbacks;
+      if (std::isfinite(out.min_skin_distance)) min_skin_ctl = std::min(min_skin_ctl, out.min_skin_distance);
+      skin_rows_max = std::max(skin_rows_max, out.skin_rows);
+    }
+    if (st == firmware::SupervisorState::kDone && done_at < 0) done_at = k;
+    if ((st == firmware::SupervisorState::kSafeStop || st == firmware::SupervisorState::kQuickStop ||
+         st == firmware::SupervisorState::kStopped) &&
+        stop_at < 0) {
+      stop_at = k;
+    }
+    const VecJ& qm = app.measuredPositions();
+    if (files) {
+      csv.num(t);
+      for (int j = 0; j < kJ; ++j) csv.num(qm[j]);
+      for (int j = 0; j < kJ; ++j) csv.num(qd_plant[j]);
+      const auto& chi = out.chi;
+      csv.num(chi[Ctl::kIdxS]);
+      csv.num(out.chi_dot[Ctl::kIdxS]);
+      for (int i = 0; i < kM; ++i) csv.num(chi[Ctl::kIdxLm + i]);
+      for (int i = 0; i < kH; ++i) csv.num(chi[Ctl::kIdxN + i]);
+      for (int i = 0; i < kH; ++i) csv.num(chi[Ctl::kIdxB + i]);
+      for (int i = 0; i < 2 + kT; ++i) csv.num(chi[Ctl::kIdxAm + i]);
+      for (int i = 0; i < 3; ++i) csv.num(kin.tool.p[i]);
+      for (int i = 0; i < 3; ++i) csv.num(out.f_lm[i]);
+      csv.num(out.goal_position_error);
+      csv.num(out.goal_orientation_error);
+      csv.num(out.min_tool_distance);
+      csv.num(out.min_traj_distance);
+      csv.num(out.min_skin_distance);
+      csv.num(clearance);
+      csv.str(qp::toString(out.qp_status));
+      csv.integer(out.qp_iterations);
+      csv.str(firmware::toString(st));
+      csv.endLine();
+    }
+    // Report data.
+    if (ctl.started() && !nominal_captured) {
+      for (int i = 0; i <= 30; ++i) {
+        Pose f;
+        ctl.trajectoryAt(static_cast<double>(i) / 30.0, f);
+        nominal_path.push_back(vec3Json(f.p));
+      }
+      nominal_captured = true;
+    }
+    if (k % frame_every == 0) {
+      frames["t"].push_back(t);
+      Json links = Json::array();
+      for (std::size_t b = 0; b < kin.body.size(); ++b) links.push_back(vec3Json(kin.body[b].p));
+      links.push_back(vec3Json(kin.tip.p));
+      links.push_back(vec3Json(kin.tool.p));
+      frames["links"].push_back(links);
+      Json th = Json::array();
+      for (int i = 0; i < cfg.tool_hull.count; ++i) {
+        const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
+        const Vec3 c = kin.tool * sp.centre;
+        th.push_back(Json::array({c.x(), c.y(), c.z(), sp.radius}));
+      }
+      frames["tool_hull"].push_back(th);
+      Json trh = Json::array(), path = Json::array();
+      if (ctl.started()) {
+        for (int h = 0; h < kH; ++h) {
+          Pose f;
+          ctl.trajectoryAt(cfg.instance_s[static_cast<std::size_t>(h)], f);
+          for (int i = 0; i < cfg.traj_hull.count; ++i) {
+            const auto& sp = cfg.traj_hull.spheres[static_cast<std::size_t>(i)];
+            const Vec3 c = f * sp.centre;
+            trh.push_back(Json::array({c.x(), c.y(), c.z(), sp.radius}));
+          }
+        }
+        for (int i = 0; i <= 30; ++i) {
+          Pose f;
+          ctl.trajectoryAt(static_cast<double>(i) / 30.0, f);
+          path.push_back(vec3Json(f.p));
+        }
+      }
+      frames["traj_hull"].push_back(trh);
+      frames["path"].push_back(path);
+      Json obs = Json::array();
+      for (const MovingSolid& m : sc.obstacles) {
+        if (visibleAt(m, t_after)) obs.push_back(solidJson(m.shape, Pose{m.R, pathPosition(m.path, t_after)}, m.name));
+      }
+      frames["obstacles"].push_back(obs);
+      frames["hand"].push_back(now.hand_present ? vec3Json(now.hand) : Json(nullptr));
+      frames["object_pose"].push_back(poseJson(world.object(t_after)));
+      frames["state"].push_back(firmware::toString(st));
+      Json cells = Json::array();
+      for (int c = 0; c < skin_cells; ++c) {
+        const SkinCellConfig& cell = cfg.skin[static_cast<std::size_t>(c)];
+        const Pose w = kin.body[static_cast<std::size_t>(cell.body)] * cell.offset;
+        cells.push_back(Json::array({w.p.x(), w.p.y(), w.p.z(), w.R(0, 2), w.R(1, 2), w.R(2, 2)}));
+      }
+      frames["skin_cells"].push_back(cells);
+    }
+    if (k % plot_every == 0) {
+      plots["t"].push_back(t);
+      plots["s"].push_back(out.chi[Ctl::kIdxS]);
+      plots["sd"].push_back(out.chi_dot[Ctl::kIdxS]);
+      for (int i = 0; i < 3; ++i) {
+        p_tool[static_cast<std::size_t>(i)].push_back(kin.tool.p[i]);
+        p_flm[static_cast<std::size_t>(i)].push_back(stepping || ctl.started() ? Json(out.f_lm[i]) : Json(nullptr));
+      }
+      plots["orientation_error"].push_back(ctl.started() ? Json(out.goal_orientation_error) : Json(nullptr));
+      for (int i = 0; i < kM; ++i) p_lm[static_cast<std::size_t>(i)].push_back(out.chi[Ctl::kIdxLm + i]);
+      for (int i = 0; i < kH; ++i) p_n[static_cast<std::size_t>(i)].push_back(out.chi[Ctl::kIdxN + i]);
+      for (int i = 0; i < kH; ++i) p_b[static_cast<std::size_t>(i)].push_back(out.chi[Ctl::kIdxB + i]);
+      plots["clearance"].push_back(numOrNull(clearance));
+      plots["qp_iterations"].push_back(out.qp_iterations);
+    }
+    // Progress, pacing, end.
+    if (opt.progress && k % 200 == 0) {
+      const int pct = static_cast<int>(100 * k / max_cycles);
+      if (pct != last_pct) {
+        last_pct = pct;
+        char bar[41];
+        for (int i = 0; i < 40; ++i) bar[i] = i < pct * 40 / 100 ? '#' : '.';
+        bar[40] = '\0';
+        std::fprintf(stderr, "\r%s [%s] %3d%% t %.2f s %-10s", sc.name.c_str(), bar, pct, t, firmware::toString(st));
+      }
+    }
+    if (opt.realtime && k % 10 == 0) {
+      std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(t * 1e9)));
+    }
+    if (done_at >= 0 && k - done_at >= std::llround(0.3 / dt)) break;
+    if (st == firmware::SupervisorState::kStopped && k - stop_at >= std::llround(0.1 / dt)) break;
+  }
+  if (opt.progress) std::fprintf(stderr, "\r%*s\r", 80, "");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (files) csv.flush();
+  if (log) log->flush();
+
+  // ---- metrics ------------------------------------------------------------------------
+  const auto cycles_run = static_cast<std::uint64_t>(std::min(k + 1, max_cycles));
+  res.scenario = sc.name;
+  res.out_dir = opt.out_dir;
+  res.cycles = cycles_run;
+  res.sim_time_s = static_cast<double>(cycles_run) * dt;
+  res.wall_time_s = wall;
+  res.real_time_factor = wall > 0.0 ? res.sim_time_s / wall : 0.0;
+  res.goal_reached = done_at >= 0;
+  if (done_at >= 0) res.time_to_goal_s = static_cast<double>(done_at) * dt;
+  if (stop_at >= 0) res.time_to_stop_s = static_cast<double>(stop_at) * dt;
+  {
+    const auto& out = app.controllerOutputs();
+    res.final_position_error_m = (kin.tool.p - out.goal.p).norm();
+    res.final_orientation_error_rad = so3::log(kin.tool.R * out.goal.R.transpose()).norm();
+  }
+  res.min_clearance_m = min_clearance;
+  res.max_joint_velocity_ratio = max_v_ratio;
+  res.qp_fallbacks = fallbacks;
+  res.max_step_us = static_cast<double>(app.stats().worst_compute_ns) / 1000.0;
+  const std::string fault_text = faultList(app.faults(), res.faults);
+  res.final_state = firmware::toString(app.state());
+  res.skin_frames_sent = skin_frames;
+  res.min_skin_true_m = min_skin_true;
+  res.min_skin_controller_m = min_skin_ctl;
+  res.skin_rows_max = skin_rows_max;
+  res.cloud_frames = cloud_frames;
+  res.cloud_points = static_cast<int>(cloud.size());
+
+  // Expectations.
+  const Expected& ex = sc.expected;
+  if (ex.outcome == Outcome::kGoalReached) {
+    if (!res.goal_reached) {
+      res.unmet.push_back("outcome: expected goal_reached, the run ended in " + res.final_state +
+                          (res.faults.empty() ? "" : " (faults: " + fault_text + ")"));
+    } else if (ex.max_time_s && *res.time_to_goal_s > *ex.max_time_s) {
+      res.unmet.push_back("time: goal reached at " + std::to_string(*res.time_to_goal_s) + " s, expected by " +
+                          std::to_string(*ex.max_time_s) + " s");
+    }
+    if (!res.faults.empty() && res.goal_reached) {
+      res.unmet.push_back("faults: expected none, got " + fault_text);
+    }
+  } else {
+    if (app.state() != firmware::SupervisorState::kStopped || app.faults() == 0u) {
+      res.unmet.push_back("outcome: expected safe_stop, the run ended in " + res.final_state);
+    } else if (ex.max_time_s && *res.time_to_stop_s > *ex.max_time_s) {
+      res.unmet.push_back("time: safe stop at " + std::to_string(*res.time_to_stop_s) + " s, expected by " +
+                          std::to_string(*ex.max_time_s) + " s");
+    }
+    for (const std::string& f : ex.faults) {
+      if (std::find(res.faults.begin(), res.faults.end(), f) == res.faults.end()) {
+        res.unmet.push_back("faults: expected '" + f + "' among the reasons");
+      }
+    }
+  }
+  if (ex.min_clearance_m && !(res.min_clearance_m >= *ex.min_clearance_m)) {
+    res.unmet.push_back("min_clearance: " + std::to_string(res.min_clearance_m) + " m, expected >= " +
+                        std::to_string(*ex.min_clearance_m) + " m");
+  }
+  res.expected_met = res.unmet.empty();
+
+  Json metrics = {
+      {"scenario", sc.name},
+      {"goal_reached", res.goal_reached},
+      {"time_to_goal_s", res.time_to_goal_s ? Json(*res.time_to_goal_s) : Json(nullptr)},
+      {"time_to_stop_s", res.time_to_stop_s ? Json(*res.time_to_stop_s) : Json(nullptr)},
+      {"final_position_error_m", res.final_position_error_m},
+      {"final_orientation_error_rad", res.final_orientation_error_rad},
+      {"min_clearance_m", numOrNull(res.min_clearance_m)},
+      {"max_joint_velocity_ratio", res.max_joint_velocity_ratio},
+      {"qp_fallbacks", res.qp_fallbacks},
+      {"cycles", res.cycles},
+      {"max_step_us", res.max_step_us},
+      {"faults", res.faults},
+      {"final_state", res.final_state},
+      {"expected_met", res.expected_met},
+      {"unmet", res.unmet},
+      {"sim_time_s", res.sim_time_s},
+      {"wall_time_s", res.wall_time_s},
+      {"real_time_factor", res.real_time_factor},
+      {"skin_frames_sent", res.skin_frames_sent},
+      {"min_skin_distance_true_m", numOrNull(res.min_skin_true_m)},
+      {"min_skin_distance_controller_m", numOrNull(res.min_skin_controller_m)},
+      {"cloud_frames", res.cloud_frames},
+      {"cloud_points", res.cloud_points},
+      {"overruns", app.stats().overruns},
+  };
+  res.metrics_json = metrics.dump(2) + "\n";
+
+  // Report data (docs/report-data.md).
+  Json scene;
+  scene["object"] = solidJson(object_shape, object0 * object_local, "");
+  scene["object"].erase("name");
+  scene["boxes"] = Json::array();
+  scene["spheres"] = Json::array();
+  for (const SceneSolid& so : sc.solids) {
+    if (so.shape.kind == ShapeKind::kBox) {
+      scene["boxes"].push_back({{"size", shapeSize(so.shape)}, {"pose", poseJson(so.pose)}, {"name", so.name}});
+    } else {
+      scene["spheres"].push_back(solidJson(so.shape, so.pose, so.name));
+    }
+  }
+  Json cl = Json::array();
+  const std::size_t stride = std::max<std::size_t>(1, (first_cloud.size() + 19999) / 20000);
+  for (std::size_t i = 0; i < first_cloud.size(); i += stride) {
+    const Vec3& p = first_cloud[i];
+    cl.push_back(Json::array({std::round(p.x() * 1e5) / 1e5, std::round(p.y() * 1e5) / 1e5, std::round(p.z() * 1e5) / 1e5}));
+  }
+  scene["cloud"] = cl;
+  Json mf = Json::array();
+  {
+    const auto& m = ctl.manifold();
+    typename Ctl::ChiAm chi = Ctl::ChiAm::Zero();
+    for (int i = 2; i < 2 + kT; ++i) {
+      const double lo = m.bounds.lower[i], hi = m.bounds.upper[i];
+      chi[i] = m.bounds.has_preferred[static_cast<std::size_t>(i)] ? m.bounds.preferred[i]
+                                                                   : (std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : 0.0);
+    }
+    manifold::GoalPose<kT> gp;
+    const int n = 40;
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        chi[0] = m.bounds.lower[0] + (m.bounds.upper[0] - m.bounds.lower[0]) * a / (n - 1);
+        chi[1] = m.bounds.lower[1] + (m.bounds.upper[1] - m.bounds.lower[1]) * b / (n - 1);
+        static_cast<void>(manifold::goalPose(m, object0, chi, gp));
+        if (gp.p.allFinite()) mf.push_back(vec3Json(gp.p));
+      }
+    }
+  }
+  scene["manifold"] = mf;
+  frames["nominal_path"] = nominal_path;
+  plots["tool"] = Json::array({p_tool[0], p_tool[1], p_tool[2]});
+  plots["f_lm"] = Json::array({p_flm[0], p_flm[1], p_flm[2]});
+  plots["chi_lm"] = p_lm;
+  plots["chi_N"] = p_n;
+  plots["chi_B"] = p_b;
+  Json expected = {{"outcome", toString(ex.outcome)},
+                   {"min_clearance_m", ex.min_clearance_m ? Json(*ex.min_clearance_m) : Json(nullptr)},
+                   {"max_time_s", ex.max_time_s ? Json(*ex.max_time_s) : Json(nullptr)}};
+  Json report = {{"version", 1},
+                 {"scenario", sc.name},
+                 {"description", sc.description},
+                 {"expected", expected},
+                 {"metrics", metrics},
+                 {"dims", {{"joints", kJ}, {"M", kM}, {"H", kH}, {"tool_dof", tool_dof_names}}},
+                 {"scene", scene},
+                 {"frames", frames},
+                 {"plots", plots}};
+  res.report_data_json = report.dump() + "\n";
+  static_cast<void>(dof_names_first);
+  if (files) {
+    for (const auto& [name, text] : {std::pair<std::string, const std::string*>{"metrics.json", &res.metrics_json},
+                                     std::pair<std::string, const std::string*>{"report_data.json", &res.report_data_json}}) {
+      std::FILE* f = std::fopen((dir + name).c_str(), "wb");
+      if (f == nullptr) throw config::ConfigError(dir + name, 0, "cannot create the file");
+      std::fwrite(text->data(), 1, text->size(), f);
+      std::fclose(f);
+    }
+  }
+}
+
+}  // namespace
+
+SimResult runScenario(const Scenario& scenario, const SimOptions& options) {
+  SimResult r;
+  if (scenario.deployment == Deployment::kSuction) {
+    runDeployment<SuctionDims>(scenario, options, r);
+  } else {
+    runDeployment<GripperDims>(scenario, options, r);
+  }
+  return r;
+}
+
+SimResult runScenarioFile(const std::string& path, const SimOptions& options) { return runScenario(loadScenario(path), options); }
+
+std::string reportDataJson(const SimResult& result) { return result.report_data_json; }
+
+std::string defaultOutDir(const Scenario& scenario) { return "out/" + scenario.name; }
+
+}  // namespace ramo::sim

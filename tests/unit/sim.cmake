@@ -1,0 +1,13 @@
+# host-sim (issue 10): shipped scenarios meet their outcomes, determinism, scenario errors, skin frames.
+if(RAMO_BUILD_TOOLS)
+  ramo_add_test(test_sim SOURCES ${CMAKE_CURRENT_LIST_DIR}/sim_test.cpp LIBS ramo::sim LABELS unit sim)
+  set_tests_properties(test_sim PROPERTIES TIMEOUT 1800)
+  # The CLI end to end: exit 0 when the expectation is met, 2 for a bad file.
+  add_test(NAME cli_sim_A0 COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_gripper_cylinder.yaml
+           --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0 --quiet)
+  set_tests_properties(cli_sim_A0 PROPERTIES LABELS "unit;sim")
+  add_test(NAME cli_sim_bad_file COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
+           "-DARGS=sim;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/bad"
+           -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
+  set_tests_properties(cli_sim_bad_file PROPERTIES LABELS "unit;sim")
+endif()
