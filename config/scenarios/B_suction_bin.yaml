@@ -20,6 +20,14 @@ scene:
   spheres:
     - {name: clutter_ball_1, radius: 0.035, position: [0.45, 0.21, 0.070]}
     - {name: clutter_ball_2, radius: 0.03, position: [0.67, 0.00, 0.065]}
+hand:                                     # a person reaches towards the forearm's skin cell
+  radius: 0.04
+  path:
+    - {t: 4.0, position: [0.20, 0.39, 0.74]}
+    - {t: 4.8, position: [0.168, 0.125, 0.70]}
+    - {t: 5.6, position: [0.178, 0.125, 0.655]}
+    - {t: 6.4, position: [0.21, 0.40, 0.62]}
+  visible: [4.0, 6.4]
 sensors:
   cloud: {rate: 30, points_per_m2: 4000, noise: 0.001, seed: 21}
   object_pose: {rate: 30, position_noise: 0.0001, seed: 22}

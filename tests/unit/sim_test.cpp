@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 #include <sstream>
 
+#include "ramo/sim/scene.hpp"
 #include "ramo/sim/simulator.hpp"
 
 namespace ramo::sim {
@@ -164,7 +166,7 @@ TEST(Sim, BadScenarioFilesGiveFileAndLine) {
       {"missing_task", std::string(kGood).replace(good.find("suction_sphere"), 14, "nope"), 2, "does not exist"},
       {"bad_shape", good + "obstacles:\n  - {shape: cone, radius: 0.1, path: [{t: 0, position: [0, 0, 0]}]}\n", 12, "cone"},
       {"waypoints_back", good + "hand:\n  path:\n    - {t: 1.0, position: [0, 0, 0]}\n    - {t: 0.5, position: [0, 0, 1]}\n",
-       15, "increase"},
+       14, "increase"},
       {"bad_fault", good + "faults:\n  - {t: 1.0, type: meteor}\n", 12, "meteor"},
       {"fault_param", good + "faults:\n  - {t: 1.0, type: bus_off, bus: can1, joint: elbow_joint}\n", 12, "joint"},
       {"bad_outcome", std::string(kGood).replace(good.find("goal_reached"), 12, "happiness"), 10, "happiness"},

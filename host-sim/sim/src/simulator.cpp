@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <limits>
 #include <map>
 #include <memory>
@@ -320,11 +321,15 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   SceneNow now;
   hal::SkinEncoder skin_encoder;
 
-  const auto sampleCloud = [&](double t, std::vector<Vec3>& pts) {
+  // The camera's frames depend only on the scripted scene and the cloud's own generator,
+  // so the next frame is sampled ahead on a worker thread (deterministic: one frame at a
+  // time, in order); the k-d tree is built when the frame is handed over.
+  const auto sampleCloud = [&world, &sc, &cloud_rng](double t, std::vector<Vec3>& pts) {
     pts.clear();
-    world.at(t, now);
+    SceneNow scene_now;
+    world.at(t, scene_now);
     std::vector<PlacedSolid> seen;
-    for (const PlacedSolid& p : now.solids) {
+    for (const PlacedSolid& p : scene_now.solids) {
       if (p.in_cloud) seen.push_back(p);
     }
     if (sc.cloud.include_object) seen.push_back(world.objectSolid(t));
@@ -384,6 +389,11 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   std::vector<bool> fault_done(sc.faults.size(), false);
   std::vector<std::int64_t> drop_until(plant.busCount(), -1);
   const auto wall0 = std::chrono::steady_clock::now();
+  std::future<std::vector<Vec3>> next_cloud = std::async(std::launch::deferred, [&sampleCloud] {
+    std::vector<Vec3> pts;
+    sampleCloud(0.0, pts);
+    return pts;
+  });
   bool nominal_captured = false;
   std::int64_t k = 0;
   int last_pct = -1;
@@ -431,7 +441,13 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       app.perception().publishObject(p, now_ns);
     }
     if (k % cloud_every == 0) {
-      sampleCloud(t, cloud_pending);
+      cloud_pending = next_cloud.get();
+      const double t_next = static_cast<double>(k + cloud_every) * dt;
+      next_cloud = std::async(std::launch::async, [&sampleCloud, t_next] {
+        std::vector<Vec3> pts;
+        sampleCloud(t_next, pts);
+        return pts;
+      });
       pending_due = k + cloud_latency;
     }
     if (pending_due >= 0 && k >= pending_due) {
@@ -624,6 +640,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     if (done_at >= 0 && k - done_at >= std::llround(0.3 / dt)) break;
     if (st == firmware::SupervisorState::kStopped && k - stop_at >= std::llround(0.1 / dt)) break;
   }
+  if (next_cloud.valid()) next_cloud.wait();
   if (opt.progress) std::fprintf(stderr, "\r%*s\r", 80, "");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (files) csv.flush();
