@@ -1,7 +1,7 @@
 # Scenario D: use case A's grasp while an obstacle sits in the goal region for a while,
 # then leaves; the approach waits beside it and reaches the goal after it has gone. docs/scenario-format.md
 name: D_goal_blocked
-description: Gripper grasp; a sphere blocks the goal region from 1 s to 8 s, then leaves.
+description: Gripper grasp; a sphere blocks the goal region until 10 s, then leaves.
 task: ../tasks/gripper_cylinder.yaml
 bus: ../buses/ur10e_3bus.yaml
 deployment: gripper
@@ -21,8 +21,8 @@ obstacles:
     radius: 0.035
     path:
       - {t: 0.0, position: [0.52, 0.0, 0.25]}   # in front of the grasp point on the cylinder
-      - {t: 8.0, position: [0.52, 0.0, 0.25]}
-      - {t: 9.0, position: [0.52, 0.35, 0.45]}  # then it leaves
+      - {t: 10.0, position: [0.52, 0.0, 0.25]}
+      - {t: 11.0, position: [0.52, 0.35, 0.45]}  # then it leaves
 sensors:
   cloud: {rate: 30, points_per_m2: 6000, noise: 0.001, seed: 11}
   object_pose: {rate: 30, position_noise: 0.0001, seed: 12}

@@ -33,7 +33,8 @@ int runSim(const SimCliOptions& o) {
     std::cout << "\n  min clearance " << r.min_clearance_m << " m, final position error " << r.final_position_error_m
               << " m, orientation error " << r.final_orientation_error_rad << " rad, QP fallbacks " << r.qp_fallbacks
               << "\n  " << r.cycles << " cycles, " << r.sim_time_s << " s simulated in " << r.wall_time_s << " s ("
-              << r.real_time_factor << "x real time)\n";
+              << r.real_time_factor << "x real time; CPU " << r.cpu_time_s << " s, "
+              << (r.cpu_time_s > 0.0 ? r.sim_time_s / r.cpu_time_s : 0.0) << "x)\n";
     std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json)\n";
     std::cout << "report: " << so.out_dir << "/report.html\n";
   }

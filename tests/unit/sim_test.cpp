@@ -214,7 +214,7 @@ TEST(Sim, ScenarioGeometry) {
   PlacedSolid ball{{ShapeKind::kSphere, Vec3(0.1, 0, 0)}, Pose{Mat3::Identity(), Vec3(0, 0, 1)}, true, true};
   EXPECT_NEAR(cellDistance(ball, Vec3::Zero(), Vec3::UnitZ(), 0.3), 0.9, 1e-3);    // on the ray
   EXPECT_LT(cellDistance(ball, Vec3::Zero(), Vec3::UnitX(), 0.3), 0.0);             // outside the cone
-  std::mt19937_64 rng(5);
+  SensorRng rng(5);
   std::vector<Vec3> pts;
   sampleSurface(ball, 10000.0, 0.0, rng, pts);
   ASSERT_FALSE(pts.empty());

@@ -112,9 +112,9 @@ double sampledArea(const Shape& s) {
   return 0.0;
 }
 
-void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19937_64& rng, std::vector<Vec3>& out) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> g(0.0, 1.0);
+void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out) {
+  const auto u = [](SensorRng& r) { return r.symmetric(); };
+  const auto g = [](SensorRng& r) { return r.gauss(); };
   auto count = [&](double area) {
     const double x = area * density;
     int n = static_cast<int>(x);
@@ -123,7 +123,10 @@ void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19
   };
   auto emit = [&](const Vec3& local) {
     Vec3 w = s.pose * local;
-    if (sigma > 0.0) w += sigma * Vec3(g(rng), g(rng), g(rng));
+    if (sigma > 0.0) {
+      const double nx = g(rng), ny = g(rng), nz = g(rng);  // sequenced: deterministic order
+      w += sigma * Vec3(nx, ny, nz);
+    }
     out.push_back(w);
   };
   const Vec3 down_local = s.pose.R.transpose() * Vec3(0.0, 0.0, -1.0);
@@ -133,9 +136,8 @@ void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19
       const double r = s.shape.size.x();
       const int n = count(sampledArea(s.shape));
       for (int i = 0; i < n; ++i) {
-        Vec3 v(g(rng), g(rng), g(rng));
-        if (v.norm() < 1e-9) continue;
-        v.normalize();
+        const double z = u(rng), a = kPiD * u(rng), rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+        const Vec3 v(rho * std::cos(a), rho * std::sin(a), z);  // uniform on the sphere
         if (v.dot(down_local) > 0.7) continue;
         emit(r * v);
       }
@@ -155,7 +157,7 @@ void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19
             Vec3 l;
             l[axis] = sign * h[axis];
             l[a1] = h[a1] * u(rng);
-            l[a2] = h[a2] * u(rng);
+            l[a2] = h[a2] * u(rng);  // separate statements: sequenced
             emit(l);
           }
         }
@@ -167,13 +169,15 @@ void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19
       const int n_side = count(2.0 * kPiD * r * s.shape.size.y());
       for (int i = 0; i < n_side; ++i) {
         const double a = kPiD * u(rng);
-        emit(Vec3(r * std::cos(a), r * std::sin(a), hh * u(rng)));
+        const double z = hh * u(rng);
+        emit(Vec3(r * std::cos(a), r * std::sin(a), z));
       }
       for (double sign : {1.0, -1.0}) {
         if (facesDown(Vec3(0.0, 0.0, sign))) continue;
         const int n = count(kPiD * r * r);
         for (int i = 0; i < n; ++i) {
-          const double a = kPiD * u(rng), rr = r * std::sqrt(0.5 * u(rng) + 0.5);
+          const double a = kPiD * u(rng);
+          const double rr = r * std::sqrt(0.5 * u(rng) + 0.5);
           emit(Vec3(rr * std::cos(a), rr * std::sin(a), sign * hh));
         }
       }

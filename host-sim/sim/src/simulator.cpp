@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
+#include <ctime>
 
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/task_loader.hpp"
@@ -98,6 +99,12 @@ class CsvWriter {
   std::size_t used_ = 0;
   bool first_ = true;
 };
+
+double cpuSeconds(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Json poseJson(const Pose& p) {
   const Eigen::Quaterniond q(p.R);
@@ -309,8 +316,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   const double dt = app.period();
 
   // ---- sensors ------------------------------------------------------------------------
-  std::mt19937_64 cloud_rng(sc.cloud.seed), object_rng(sc.object_sensor.seed), skin_rng(sc.skin.seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
+  SensorRng cloud_rng(sc.cloud.seed), object_rng(sc.object_sensor.seed), skin_rng(sc.skin.seed);
+  const auto gauss = [](SensorRng& r) { return r.gauss(); };
   const auto periodCycles = [dt](double rate) { return std::max<std::int64_t>(1, std::llround(1.0 / (rate * dt))); };
   const std::int64_t cloud_every = periodCycles(sc.cloud.rate_hz);
   const std::int64_t object_every = periodCycles(sc.object_sensor.rate_hz);
@@ -389,6 +396,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   std::vector<bool> fault_done(sc.faults.size(), false);
   std::vector<std::int64_t> drop_until(plant.busCount(), -1);
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID), main0 = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   std::future<std::vector<Vec3>> next_cloud = std::async(std::launch::deferred, [&sampleCloud] {
     std::vector<Vec3> pts;
     sampleCloud(0.0, pts);
@@ -433,10 +441,12 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     if (k % object_every == 0) {
       Pose p = world.object(t);
       if (sc.object_sensor.position_noise_m > 0.0) {
-        p.p += sc.object_sensor.position_noise_m * Vec3(gauss(object_rng), gauss(object_rng), gauss(object_rng));
+        const double nx = gauss(object_rng), ny = gauss(object_rng), nz = gauss(object_rng);
+        p.p += sc.object_sensor.position_noise_m * Vec3(nx, ny, nz);
       }
       if (sc.object_sensor.orientation_noise_rad > 0.0) {
-        p.R = so3::exp(sc.object_sensor.orientation_noise_rad * Vec3(gauss(object_rng), gauss(object_rng), gauss(object_rng))) * p.R;
+        const double rx = gauss(object_rng), ry = gauss(object_rng), rz = gauss(object_rng);
+        p.R = so3::exp(sc.object_sensor.orientation_noise_rad * Vec3(rx, ry, rz)) * p.R;
       }
       app.perception().publishObject(p, now_ns);
     }
@@ -643,6 +653,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   if (next_cloud.valid()) next_cloud.wait();
   if (opt.progress) std::fprintf(stderr, "\r%*s\r", 80, "");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.cpu_time_s = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
+  res.main_thread_cpu_s = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - main0;
   if (files) csv.flush();
   if (log) log->flush();
 
@@ -726,6 +738,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       {"sim_time_s", res.sim_time_s},
       {"wall_time_s", res.wall_time_s},
       {"real_time_factor", res.real_time_factor},
+      {"cpu_time_s", res.cpu_time_s},
+      {"main_thread_cpu_s", res.main_thread_cpu_s},
+      {"real_time_factor_cpu", res.cpu_time_s > 0.0 ? res.sim_time_s / res.cpu_time_s : 0.0},
       {"skin_frames_sent", res.skin_frames_sent},
       {"min_skin_distance_true_m", numOrNull(res.min_skin_true_m)},
       {"min_skin_distance_controller_m", numOrNull(res.min_skin_controller_m)},

@@ -3,12 +3,50 @@
 /// (ground-truth clearance), the skin cells' distance model and the depth camera's
 /// surface sampling. Host-side code (allocates freely; not in the firmware cycle).
 
-#include <random>
+#include <cstdint>
 #include <vector>
 
 #include "ramo/sim/scenario.hpp"
 
 namespace ramo::sim {
+
+/// Small, fast deterministic generator for the sensors (xoshiro256**, seeded through
+/// splitmix64). gauss() is the Irwin-Hall sum of four uniforms scaled to unit variance:
+/// a near-Gaussian with tails cut at +-3.46 sigma (plenty for sensor noise, ~10x cheaper
+/// than std::normal_distribution).
+class SensorRng {
+ public:
+  explicit SensorRng(std::uint64_t seed) {
+    for (std::uint64_t& w : s_) {
+      seed += 0x9E3779B97F4A7C15ull;
+      std::uint64_t z = seed;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      w = z ^ (z >> 31);
+    }
+  }
+  std::uint64_t next() {
+    const std::uint64_t r = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return r;
+  }
+  /// Uniform in [0, 1).
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  /// Uniform in [-1, 1).
+  double symmetric() { return 2.0 * uniform() - 1.0; }
+  /// Near-Gaussian, zero mean, unit variance.
+  double gauss() { return (uniform() + uniform() + uniform() + uniform() - 2.0) * 1.7320508075688772; }
+
+ private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4]{};
+};
 
 /// A solid placed in the world at one instant.
 struct PlacedSolid {
@@ -36,7 +74,7 @@ struct PlacedSolid {
 
 /// Appends points on the camera-visible surface of `s` (every face except those facing
 /// down) at `density` points per m², each with isotropic Gaussian noise `sigma`.
-void sampleSurface(const PlacedSolid& s, double density, double sigma, std::mt19937_64& rng, std::vector<Vec3>& out);
+void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out);
 /// Surface area sampleSurface() covers (m²).
 [[nodiscard]] double sampledArea(const Shape& s);
 

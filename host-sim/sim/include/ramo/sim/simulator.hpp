@@ -34,7 +34,9 @@ struct SimResult {
   std::string final_state;
   bool expected_met = false;
   std::vector<std::string> unmet;         ///< one line per expectation that failed
-  double sim_time_s = 0.0, wall_time_s = 0.0, real_time_factor = 0.0;
+  double sim_time_s = 0.0, wall_time_s = 0.0, real_time_factor = 0.0;  ///< factor: sim time / wall time
+  double cpu_time_s = 0.0;         ///< CPU time of the process during the run (both threads)
+  double main_thread_cpu_s = 0.0;  ///< CPU time of the cycle thread (firmware + plant + outputs)
   // skin (issue 9's open item: skin frames from the plant)
   std::uint64_t skin_frames_sent = 0;
   double min_skin_true_m = 0.0;        ///< smallest distance the plant's cells measured (ground truth, m)
