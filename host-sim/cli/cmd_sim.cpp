@@ -1,6 +1,7 @@
 // ramo sim SCENARIO.yaml [--out DIR] [--realtime] [--quiet]
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
@@ -36,7 +37,12 @@ int runSim(const SimCliOptions& o) {
               << r.real_time_factor << "x real time; CPU " << r.cpu_time_s << " s, "
               << (r.cpu_time_s > 0.0 ? r.sim_time_s / r.cpu_time_s : 0.0) << "x)\n";
     std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json)\n";
-    std::cout << "report: " << so.out_dir << "/report.html\n";
+    const std::string html = so.out_dir + "/report.html";
+    if (std::filesystem::exists(html)) {
+      std::cout << "report: " << html << "\n";
+    } else {
+      std::cout << "report data: " << so.out_dir << "/report_data.json (report.html is not written by this build)\n";
+    }
   }
   if (!r.expected_met) {
     for (const std::string& u : r.unmet) std::cerr << "ramo sim: expectation not met: " << u << "\n";

@@ -11,3 +11,9 @@ if(RAMO_BUILD_TOOLS)
            -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
   set_tests_properties(cli_sim_bad_file PROPERTIES LABELS "unit;sim")
 endif()
+if(RAMO_BUILD_TOOLS)
+  add_test(NAME cli_sim_unmet COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
+           "-DARGS=sim;${PROJECT_SOURCE_DIR}/tests/data/sim_unmet.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/unmet"
+           -DEXPECT_RC=1 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
+  set_tests_properties(cli_sim_unmet PROPERTIES LABELS "unit;sim" PASS_REGULAR_EXPRESSION "expectation not met: outcome")
+endif()

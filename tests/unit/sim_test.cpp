@@ -203,6 +203,36 @@ TEST(Sim, NamesThatDoNotFitTheBusFileAreRefusedWithTheFaultsLine) {
   std::filesystem::remove(p2);
 }
 
+struct FaultCase {
+  const char* name;
+  const char* fault;
+  const char* reason;
+};
+
+TEST(Sim, EveryFaultKindEndsInASafeStopWithItsReason) {
+  const std::vector<FaultCase> cases = {
+      {"hb", "{t: 1.0, type: silence_heartbeat, joint: wrist_1_joint}", "heartbeat/PDO loss"},
+      {"silent", "{t: 1.0, type: silence_drive, joint: shoulder_lift_joint}", "heartbeat/PDO loss"},
+      {"drop", "{t: 1.0, type: drop_frames, bus: can1, rate: 1.0, duration: 0.5}", "heartbeat/PDO loss"},
+      {"busoff", "{t: 1.0, type: bus_off, bus: can2}", "bus-off"},
+      {"emcy", "{t: 1.0, type: drive_fault, joint: wrist_3_joint, emcy: 0x7500}", "EMCY"},
+  };
+  for (const FaultCase& c : cases) {
+    std::string body = std::string(kGood);
+    body.replace(body.find("duration: 1.0"), 13, "duration: 2.0");
+    body.replace(body.find("outcome: goal_reached"), 21,
+                 std::string("outcome: safe_stop\n  max_time: 1.2\n  faults: [") + c.reason + "]");
+    body += std::string("faults:\n  - ") + c.fault + "\n";
+    const std::string path = writeScenario(std::string("fault_") + c.name, body);
+    const SimResult r = runScenarioFile(path);
+    EXPECT_TRUE(r.expected_met) << c.name;
+    for (const std::string& u : r.unmet) ADD_FAILURE() << c.name << ": " << u;
+    EXPECT_EQ(r.final_state, "stopped") << c.name;
+    ASSERT_TRUE(r.time_to_stop_s.has_value()) << c.name;
+    EXPECT_GE(*r.time_to_stop_s, 1.0) << c.name;
+  }
+}
+
 TEST(Sim, ScenarioGeometry) {
   std::vector<Waypoint> p = {{1.0, Vec3(0, 0, 0)}, {3.0, Vec3(2, 0, 0)}};
   EXPECT_NEAR(pathPosition(p, 0.0).x(), 0.0, 1e-12);

@@ -388,7 +388,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   // ---- the loop -----------------------------------------------------------------------
   firmware::SimulatedClock clock;
   ChainData<kJ> kin;
-  VecJ q_plant = q0, q_prev = q0;
+  VecJ q_plant = q0;
+  for (int j = 0; j < kJ; ++j) q_plant[j] = plant.positionRad(names[static_cast<std::size_t>(j)]);  // quantised to counts
+  VecJ q_prev = q_plant;
   double min_clearance = kInf, min_skin_true = kInf, min_skin_ctl = kInf, max_v_ratio = 0.0;
   int fallbacks = 0, skin_rows_max = 0;
   std::uint64_t skin_frames = 0, cloud_frames = 0;
