@@ -3,11 +3,12 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+add_subdirectory(report)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake)
 
 file(GLOB RAMO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(ramo ${RAMO_CLI_SOURCES})
-target_link_libraries(ramo PRIVATE ramo::core ramo::config ramo::sim CLI11::CLI11 nlohmann_json::nlohmann_json ramo::options)
+target_link_libraries(ramo PRIVATE ramo::core ramo::config ramo::sim ramo::report CLI11::CLI11 nlohmann_json::nlohmann_json ramo::options)
 if(TARGET ramo_hal)
   target_link_libraries(ramo PRIVATE ramo::hal)
 endif()

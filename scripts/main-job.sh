@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The main job of `make sim`: the most end-to-end chain ramo runs today. Until the host
-# simulator lands (issue 10, scenario B) it walks the bin-picking use case through the
-# `ramo` CLI: kinematics of the arm, learning the approach from the shipped
-# demonstrations, the allowable manifold of the suction task, the point cloud the
-# controller sees, and a recorded CiA 402 enable sequence decoded.
+# The main job of `make sim`: use case B of the paper on the host simulator — the suction
+# cup picks a sphere from a tall cluttered bin seen as a point cloud while a hand
+# approaches the forearm skin (config/scenarios/B_suction_bin.yaml). The firmware
+# application runs against simulated CiA 402 drives; the run writes signals.csv, bus.log,
+# metrics.json and a self-contained report.html. Before it, the same use case through the
+# smaller `ramo` commands: kinematics, learning the approach from the demonstrations, the
+# allowable manifold, the point cloud and a recorded enable sequence decoded.
 set -euo pipefail
 BUILD=${1:-build/release}
 cd "$(dirname "$0")/.."
@@ -22,4 +24,6 @@ echo "== ramo cloud: the bin as the perception pipeline delivers it"
 echo "== ramo replay: a recorded enable sequence of the 6 drives (first lines)"
 "$RAMO" replay tests/data/enable_sequence.log --bus config/buses/ur10e_3bus.yaml --decode > "$OUT/replay.txt"
 head -n 12 "$OUT/replay.txt"
-echo "== main job done; the learned model is in $OUT/bin.yaml"
+echo "== ramo sim: scenario B (suction cup, cluttered bin, a hand at the skin)"
+"$RAMO" sim config/scenarios/B_suction_bin.yaml --out "$OUT/B_suction_bin"
+echo "== main job done: open $OUT/B_suction_bin/report.html (learned model: $OUT/bin.yaml)"

@@ -1,10 +1,10 @@
 // ramo sim SCENARIO.yaml [--out DIR] [--realtime] [--quiet]
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
+#include "ramo/sim/report.hpp"
 #include "ramo/sim/simulator.hpp"
 
 namespace ramo::cli {
@@ -37,12 +37,11 @@ int runSim(const SimCliOptions& o) {
               << r.real_time_factor << "x real time; CPU " << r.cpu_time_s << " s, "
               << (r.cpu_time_s > 0.0 ? r.sim_time_s / r.cpu_time_s : 0.0) << "x)\n";
     std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json)\n";
-    const std::string html = so.out_dir + "/report.html";
-    if (std::filesystem::exists(html)) {
-      std::cout << "report: " << html << "\n";
-    } else {
-      std::cout << "report data: " << so.out_dir << "/report_data.json (report.html is not written by this build)\n";
+    std::cout << "report: " << so.out_dir << "/report.html";
+    if (!sim::reportTemplateAvailable()) {
+      std::cout << " (data only: this build had no node/npm for the 3D view and plots, docs/report.md)";
     }
+    std::cout << "\n";
   }
   if (!r.expected_met) {
     for (const std::string& u : r.unmet) std::cerr << "ramo sim: expectation not met: " << u << "\n";

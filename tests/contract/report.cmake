@@ -32,3 +32,24 @@ if(TARGET ramo_report)
   endif()
   set_tests_properties(test_report_page PROPERTIES SKIP_RETURN_CODE 77 LABELS "contract;report" TIMEOUT 300)
 endif()
+
+# The page of a real simulator run: `ramo sim` on scenario A (the obstacle crossing) writes
+# report.html, then the same headless-Chromium checks run on it (screenshots in
+# <build>/tests/contract/report_sim_A/).
+if(TARGET ramo_report AND TARGET ramo AND RAMO_BUILD_TOOLS)
+  add_test(NAME report_sim_A_run
+           COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A_gripper_cylinder_obstacle.yaml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/report_sim_A/out --quiet)
+  set_tests_properties(report_sim_A_run PROPERTIES LABELS "contract;report" FIXTURES_SETUP sim_A_report)
+  if(_report_built)
+    add_test(NAME test_report_page_sim_A
+             COMMAND ${RAMO_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/host-sim/report/test/page_test.mjs
+                     --html ${CMAKE_CURRENT_BINARY_DIR}/report_sim_A/out/report.html --modules ${_report_modules}
+                     --out-dir ${CMAKE_CURRENT_BINARY_DIR}/report_sim_A)
+  else()
+    add_test(NAME test_report_page_sim_A
+             COMMAND sh -c "echo 'SKIP: node/npm were not found at configure time, so the report page template was not built'; exit 77")
+  endif()
+  set_tests_properties(test_report_page_sim_A PROPERTIES SKIP_RETURN_CODE 77 LABELS "contract;report" TIMEOUT 300
+                       FIXTURES_REQUIRED sim_A_report)
+endif()

@@ -18,6 +18,7 @@
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
+#include "ramo/sim/report.hpp"
 #include "ramo/firmware/sim_plant.hpp"
 #include "ramo/firmware/supervisor.hpp"
 #include "ramo/hal/recording_bus.hpp"
@@ -818,8 +819,13 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
                                      std::pair<std::string, const std::string*>{"report_data.json", &res.report_data_json}}) {
       std::FILE* f = std::fopen((dir + name).c_str(), "wb");
       if (f == nullptr) throw config::ConfigError(dir + name, 0, "cannot create the file");
-      std::fwrite(text->data(), 1, text->size(), f);
-      std::fclose(f);
+      const bool written = std::fwrite(text->data(), 1, text->size(), f) == text->size();
+      if (std::fclose(f) != 0 || !written) throw config::ConfigError(dir + name, 0, "write failed (disk full?)");
+    }
+    try {
+      writeReport(dir + "report.html", res.report_data_json);
+    } catch (const std::runtime_error& e) {
+      throw config::ConfigError(dir + "report.html", 0, e.what());
     }
   }
 }
