@@ -145,7 +145,14 @@ class QpSolver {
 
   enum : std::int8_t { kInactive = 0, kLower = 1, kUpper = -1, kEquality = 2 };
 
-  bool factor(const Problem& p);
+  bool factor(const Problem& p);                           // H = L L' (dense block + diagonal tail)
+  void forwardSolve(VecN& y, int first) const;             // y = L^-1 y (y zero above `first`)
+  void backSolve(VecN& y) const;                           // y = L^-T y
+  void reflect(int k, VecN& v) const;                      // v = H_k v (k-th stored reflection)
+  void lnormal(const Problem& p, int c, int sign);         // d_ = L^-1 n_c (no J needed)
+  bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
+  void solveBlocked(const Problem& p);                     // x_, u_ from L, the reflections, R
+  void materializeJ();                                     // J = L^-T Q (Q = stored reflections)
   void computeNormal(const Problem& p, int c, int sign);  // d_ = J' n_c
   [[nodiscard]] double slack(const Problem& p, int c, int sign) const;
   [[nodiscard]] double rhs(const Problem& p, int c, int sign) const;
@@ -156,15 +163,18 @@ class QpSolver {
   void finish(const Problem& p, Solution& sol, const VecN& x);
   void remember();
 
-  MatN L_, J_, R_;
-  VecN x_, d_, z_, r_, u_, w_, best_x_;
+  MatN L_, J_, R_, W_;  // W_: Householder vectors of the set-up QR (column k below the diagonal)
+  VecN x_, d_, z_, r_, u_, w_, best_x_, tau_;
   VecM ax_, row_norm_;
+  Eigen::Matrix<int, MMax, 1> row_tail_;             // slack-column structure of row i (see solve)
   Eigen::Matrix<int, NMax, 1> active_;               // constraint ids (bound j -> j, row i -> n + i)
   Eigen::Matrix<std::int8_t, kCMax, 1> state_;     // kInactive / kLower / kUpper / kEquality
+  Eigen::Matrix<std::int8_t, NMax, 1> flip_;       // sign making R(k,k) > 0 for the set-up QR
   Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i
   Eigen::Matrix<std::int8_t, NMax, 1> warm_sign_;
   int warm_count_ = 0;
-  int n_ = 0, m_ = 0, q_ = 0;
+  int n_ = 0, m_ = 0, q_ = 0, nd_ = 0;
+  bool j_ready_ = false;  // J_ holds L^-T Q for the current active set
   double d_norm_ = 0.0;
 };
 

@@ -19,42 +19,190 @@ namespace ramo::qp {
 template <int NMax, int MMax>
 bool QpSolver<NMax, MMax>::factor(const Problem& p) {
   const int n = n_;
-  const int nd = (p.dense >= 0 && p.dense < n) ? p.dense : n;
-  // Left-looking Cholesky of the dense block (lower triangle of H read).
+  const int nd = nd_;
+  // Right-looking Cholesky of the dense block, column-major, every inner operation a
+  // contiguous axpy over the run-time size (lower triangle of H read).
+  for (int j = 0; j < nd; ++j) L_.col(j).segment(j, nd - j) = p.H.col(j).segment(j, nd - j);
   for (int j = 0; j < nd; ++j) {
+    const double djj = L_(j, j);
     const double hjj = p.H(j, j);
-    const double djj = hjj - L_.row(j).head(j).squaredNorm();
     if (!(djj > 1e-14 * std::abs(hjj)) || !std::isfinite(djj)) return false;
     const double ljj = std::sqrt(djj);
     L_(j, j) = ljj;
     const int rest = nd - j - 1;
-    if (rest > 0) {
-      auto col = L_.col(j).segment(j + 1, rest);
-      col = p.H.col(j).segment(j + 1, rest);
-      if (j > 0) col.noalias() -= L_.block(j + 1, 0, rest, j) * L_.row(j).head(j).transpose();
-      col /= ljj;
+    if (rest <= 0) continue;
+    L_.col(j).segment(j + 1, rest) *= 1.0 / ljj;
+    for (int k = j + 1; k < nd; ++k) {
+      const double lkj = L_(k, j);
+      if (lkj != 0.0) L_.col(k).segment(k, nd - k) -= lkj * L_.col(j).segment(k, nd - k);
     }
   }
-  // J = L^-T: upper triangular; dense block by a triangular solve, diagonal tail directly.
-  J_.topLeftCorner(n, n).setZero();
-  auto Jd = J_.topLeftCorner(nd, nd);
-  Jd.setIdentity();
-  L_.topLeftCorner(nd, nd).transpose().template triangularView<Eigen::Upper>().solveInPlace(Jd);
+  // Diagonal tail (the slack weights): L(j, j) = sqrt(H(j, j)).
   for (int j = nd; j < n; ++j) {
     const double hjj = p.H(j, j);
     if (!(hjj > 0.0) || !std::isfinite(hjj)) return false;
-    J_(j, j) = 1.0 / std::sqrt(hjj);
+    L_(j, j) = std::sqrt(hjj);
   }
   return true;
 }
 
 template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::forwardSolve(VecN& y, int first) const {
+  const int n = n_;
+  const int nd = nd_;
+  for (int j = first; j < nd; ++j) {
+    const double yj = y[j] / L_(j, j);
+    y[j] = yj;
+    if (yj != 0.0 && j + 1 < nd) y.segment(j + 1, nd - j - 1) -= yj * L_.col(j).segment(j + 1, nd - j - 1);
+  }
+  for (int j = nd > first ? nd : first; j < n; ++j) y[j] /= L_(j, j);
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::backSolve(VecN& y) const {
+  const int n = n_;
+  const int nd = nd_;
+  for (int j = nd; j < n; ++j) y[j] /= L_(j, j);
+  for (int j = nd - 1; j >= 0; --j) {
+    double s = y[j];
+    if (j + 1 < nd) s -= L_.col(j).segment(j + 1, nd - j - 1).dot(y.segment(j + 1, nd - j - 1));
+    y[j] = s / L_(j, j);
+  }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::reflect(int k, VecN& v) const {
+  // H_k = I - tau_k w w', w = [0 (k); 1; W_(k+1:n, k)].
+  const double tau = tau_[k];
+  if (tau == 0.0) return;
+  const int rest = n_ - k - 1;
+  const double s = v[k] + W_.col(k).segment(k + 1, rest).dot(v.segment(k + 1, rest));
+  const double ts = tau * s;
+  v[k] -= ts;
+  v.segment(k + 1, rest) -= ts * W_.col(k).segment(k + 1, rest);
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::lnormal(const Problem& p, int c, int sign) {
+  const int n = n_;
+  const int nd = nd_;
+  d_.head(n).setZero();
+  int first = 0;
+  if (c < n) {
+    d_[c] = 1.0;
+    first = c;
+  } else {
+    const int i = c - n;
+    d_.head(nd) = p.A.row(i).head(nd).transpose();
+    const int t = row_tail_[i];
+    if (t >= 0) {
+      d_[t] = p.A(i, t);
+    } else if (t == -2) {
+      d_.segment(nd, n - nd) = p.A.row(i).segment(nd, n - nd).transpose();
+    }
+  }
+  forwardSolve(d_, first);
+  if (sign < 0) d_.head(n) = -d_.head(n);
+}
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::addBlocked(int c, std::int8_t kind) {
+  // Left-looking Householder QR of L^-1 N, one column at a time: the column d_ = L^-1 n_c
+  // gets the q stored reflections, then its own (J' N = [R; 0] with J = L^-T Q, as the
+  // one-at-a-time update of J would give, without touching J).
+  const int n = n_;
+  const int q = q_;
+  const int rest = n - q;
+  if (rest <= 0) return false;
+  d_norm_ = d_.head(n).norm();
+  for (int k = 0; k < q; ++k) reflect(k, d_);
+  const double d2 = d_.segment(q, rest).norm();
+  if (!(d2 > settings.dependence_tol * d_norm_)) return false;
+  double tau = 0.0;
+  double beta = 0.0;
+  if (rest > 1) {
+    d_.segment(q, rest).makeHouseholderInPlace(tau, beta);
+    W_.col(q).segment(q + 1, rest - 1) = d_.segment(q + 1, rest - 1);
+  } else {
+    beta = d_[q];
+  }
+  tau_[q] = tau;
+  flip_[q] = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+  for (int k = 0; k < q; ++k) R_(k, q) = flip_[k] < 0 ? -d_[k] : d_[k];
+  R_(q, q) = std::abs(beta);
+  active_[q] = c;
+  state_[c] = kind;
+  ++q_;
+  return true;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::solveBlocked(const Problem& p) {
+  // solveActiveSet with J = L^-T Q S applied as products (S = diag(flip_)).
+  const int n = n_;
+  const int q = q_;
+  w_.head(n) = p.g.head(n);
+  forwardSolve(w_, 0);
+  for (int k = 0; k < q; ++k) reflect(k, w_);
+  for (int k = 0; k < q; ++k)
+    if (flip_[k] < 0) w_[k] = -w_[k];
+  for (int k = 0; k < q; ++k) {
+    const int c = active_[k];
+    const int s = state_[c] == kUpper ? -1 : 1;
+    r_[k] = rhs(p, c, s);
+  }
+  if (q > 0) R_.topLeftCorner(q, q).transpose().template triangularView<Eigen::Lower>().solveInPlace(r_.head(q));
+  for (int k = 0; k < q; ++k) x_[k] = flip_[k] < 0 ? -r_[k] : r_[k];
+  x_.segment(q, n - q) = -w_.segment(q, n - q);
+  for (int k = q - 1; k >= 0; --k) reflect(k, x_);
+  backSolve(x_);
+  if (q > 0) {
+    u_.head(q) = r_.head(q) + w_.head(q);
+    R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+  }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::materializeJ() {
+  const int n = n_;
+  const int nd = nd_;
+  // J0 = L^-T: upper triangular, column k by back substitution from row k.
+  J_.topLeftCorner(n, n).setZero();
+  for (int k = 0; k < nd; ++k) {
+    auto col = J_.col(k);
+    col[k] = 1.0 / L_(k, k);
+    for (int j = k - 1; j >= 0; --j) {
+      const int len = k - j;
+      col[j] = -L_.col(j).segment(j + 1, len).dot(col.segment(j + 1, len)) / L_(j, j);
+    }
+  }
+  for (int k = nd; k < n; ++k) J_(k, k) = 1.0 / L_(k, k);
+  // J = J0 H_0 ... H_{q-1} S.
+  for (int k = 0; k < q_; ++k) {
+    const int rest = n - k;
+    if (tau_[k] != 0.0 && rest > 1)
+      J_.block(0, k, n, rest).applyHouseholderOnTheRight(W_.col(k).segment(k + 1, rest - 1), tau_[k], w_.data());
+    if (flip_[k] < 0) J_.col(k).head(n) = -J_.col(k).head(n);
+  }
+  j_ready_ = true;
+}
+
+template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::computeNormal(const Problem& p, int c, int sign) {
   const int n = n_;
+  const int nd = nd_;
   if (c < n) {
     d_.head(n) = J_.row(c).head(n).transpose();
   } else {
-    d_.head(n).noalias() = J_.topLeftCorner(n, n).transpose() * p.A.row(c - n).head(n).transpose();
+    // J' a over the dense columns of the row, plus its slack entry (if any).
+    const int i = c - n;
+    d_.head(n).noalias() = J_.topLeftCorner(nd, n).transpose() * p.A.row(i).head(nd).transpose();
+    const int t = row_tail_[i];
+    if (t >= 0) {
+      d_.head(n) += p.A(i, t) * J_.row(t).head(n).transpose();
+    } else if (t == -2) {
+      d_.head(n).noalias() += J_.block(nd, 0, n - nd, n).transpose() * p.A.row(i).segment(nd, n - nd).transpose();
+    }
   }
   if (sign < 0) d_.head(n) = -d_.head(n);
 }
@@ -176,7 +324,21 @@ int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign
       sign = s;
     }
   }
-  if (m > 0) ax_.head(m).noalias() = p.A.topLeftCorner(m, n) * x_.head(n);
+  if (m > 0) {
+    // A x over the dense columns, plus the slack entries (row_tail_, see solve).
+    const int nd = nd_;
+    ax_.head(m).noalias() = p.A.topLeftCorner(m, nd) * x_.head(nd);
+    if (nd < n) {
+      for (int i = 0; i < m; ++i) {
+        const int t = row_tail_[i];
+        if (t >= 0) {
+          ax_[i] += p.A(i, t) * x_[t];
+        } else if (t == -2) {
+          ax_[i] += p.A.row(i).segment(nd, n - nd).dot(x_.segment(nd, n - nd));
+        }
+      }
+    }
+  }
   for (int i = 0; i < m; ++i) {
     const double rn = row_norm_[i];
     if (!(rn > 0.0)) continue;
@@ -221,7 +383,9 @@ void QpSolver<NMax, MMax>::finish(const Problem& p, Solution& sol, const VecN& x
       sol.y[c - n] = lam;
     }
   }
-  w_.head(n).noalias() = p.H.topLeftCorner(n, n).template selfadjointView<Eigen::Lower>() * x.head(n);
+  const int nd = nd_;
+  w_.head(nd).noalias() = p.H.topLeftCorner(nd, nd).template selfadjointView<Eigen::Lower>() * x.head(nd);
+  for (int j = nd; j < n; ++j) w_[j] = p.H(j, j) * x[j];
   sol.objective = 0.5 * x.head(n).dot(w_.head(n)) + p.g.head(n).dot(x.head(n));
   sol.active = q_;
 }
@@ -264,6 +428,8 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   const auto finite = [](const auto& M) { return !std::isnan((M.array() * 0.0).sum()); };
   if (!finite(p.H.topLeftCorner(n, n)) || !finite(p.g.head(n))) return QpStatus::kInvalidProblem;
   if (m > 0 && !finite(p.A.topLeftCorner(m, n))) return QpStatus::kInvalidProblem;
+  nd_ = (p.dense >= 0 && p.dense < n) ? p.dense : n;
+  const int nd = nd_;
   bool contradictory = false;
   for (int j = 0; j < n; ++j) {
     const double lo = p.lb[j];
@@ -282,24 +448,35 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     // An all-zero row reads lo <= 0 <= hi.
     if (!(rn > 0.0) && (lo > tol || hi < -tol)) contradictory = true;
     state_[n + i] = kInactive;
+    // Structure of the row over the diagonal tail (the builder's slack columns): -1 none,
+    // t >= nd the only non-zero there (a v - eps_k), -2 more than one.
+    int tail = -1;
+    for (int j = nd; j < n; ++j) {
+      if (p.A(i, j) == 0.0) continue;
+      tail = tail == -1 ? j : -2;
+    }
+    row_tail_[i] = tail;
   }
   if (contradictory) return QpStatus::kInfeasible;
 
   if (!factor(p)) return QpStatus::kNotConvex;
+  j_ready_ = false;
   int iter = 0;
 
-  // Equalities first (never dropped), then the remembered active set.
+  // Set-up of the working set without J: the equalities (never dropped), then the
+  // remembered active set, as a left-looking Householder QR of L^-1 N (addBlocked); x and
+  // the multipliers from products with L and the reflections (solveBlocked). J = L^-T Q is
+  // formed (materializeJ) only when the iteration has to change the active set.
   bool skipped_equality = false;
   for (int c = 0; c < n + m; ++c) {
     const bool eq = c < n ? p.lb[c] >= p.ub[c] : (p.lbA[c - n] >= p.ubA[c - n] && row_norm_[c - n] > 0.0);
     if (!eq) continue;
-    computeNormal(p, c, 1);
-    d_norm_ = d_.head(n).norm();
-    if (!addActive(c, kEquality)) skipped_equality = true;
+    lnormal(p, c, 1);
+    if (!addBlocked(c, kEquality)) skipped_equality = true;
   }
   if (skipped_equality) {
     // A dependent equality must already hold at the point fixed by the others.
-    solveActiveSet(p);
+    solveBlocked(p);
     for (int c = 0; c < n + m; ++c) {
       const bool eq = c < n ? p.lb[c] >= p.ub[c] : (p.lbA[c - n] >= p.ubA[c - n] && row_norm_[c - n] > 0.0);
       if (!eq || state_[c] != kInactive) continue;
@@ -319,12 +496,11 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       const int s = warm_sign_[k] == kUpper ? -1 : 1;
       if (!std::isfinite(rhs(p, c, s))) continue;
       if (c >= n && !(row_norm_[c - n] > 0.0)) continue;
-      computeNormal(p, c, s);
-      d_norm_ = d_.head(n).norm();
-      (void)addActive(c, s > 0 ? kLower : kUpper);
+      lnormal(p, c, s);
+      (void)addBlocked(c, s > 0 ? kLower : kUpper);
     }
   }
-  solveActiveSet(p);
+  solveBlocked(p);
   // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0.
   while (q_ > n_eq_active) {
     int worst = -1;
@@ -337,6 +513,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       }
     }
     if (worst < 0) break;
+    if (!j_ready_) materializeJ();
     dropActive(worst);
     ++iter;
     solveActiveSet(p);
@@ -366,6 +543,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       status = QpStatus::kIterationLimit;
       break;
     }
+    if (!j_ready_) materializeJ();
     const std::int8_t kind = sign > 0 ? kLower : kUpper;  // every equality is active or redundant
     double u_plus = 0.0;
     bool added = false;
