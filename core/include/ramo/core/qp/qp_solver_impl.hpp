@@ -11,6 +11,7 @@
 #include <Eigen/Householder>
 #include <Eigen/Jacobi>
 #include <cmath>
+#include <cstddef>
 
 #include "ramo/core/qp/qp.hpp"
 
@@ -50,10 +51,15 @@ template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::forwardSolve(VecN& y, int first) const {
   const int n = n_;
   const int nd = nd_;
+  // Column-oriented (axpy) substitution as a plain loop: GCC vectorises it, and the
+  // segments are too short for Eigen's per-expression alignment handling to pay off.
+  double* __restrict yd = y.data();
   for (int j = first; j < nd; ++j) {
-    const double yj = y[j] / L_(j, j);
-    y[j] = yj;
-    if (yj != 0.0 && j + 1 < nd) y.segment(j + 1, nd - j - 1) -= yj * L_.col(j).segment(j + 1, nd - j - 1);
+    const double* __restrict lc = L_.data() + static_cast<std::ptrdiff_t>(j) * NMax;
+    const double yj = yd[j] / lc[j];
+    yd[j] = yj;
+    if (yj == 0.0) continue;
+    for (int i = j + 1; i < nd; ++i) yd[i] -= yj * lc[i];
   }
   for (int j = nd > first ? nd : first; j < n; ++j) y[j] /= L_(j, j);
 }
@@ -79,7 +85,9 @@ void QpSolver<NMax, MMax>::reflect(int k, VecN& v) const {
   const double s = v[k] + W_.col(k).segment(k + 1, rest).dot(v.segment(k + 1, rest));
   const double ts = tau * s;
   v[k] -= ts;
-  v.segment(k + 1, rest) -= ts * W_.col(k).segment(k + 1, rest);
+  double* __restrict vd = v.data() + k + 1;
+  const double* __restrict wd = W_.data() + static_cast<std::ptrdiff_t>(k) * NMax + k + 1;
+  for (int i = 0; i < rest; ++i) vd[i] -= ts * wd[i];
 }
 
 template <int NMax, int MMax>
