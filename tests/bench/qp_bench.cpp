@@ -24,18 +24,12 @@ constexpr int kM = 64;
 using Problem = ramo::qp::QpProblem<kN, kM>;
 using Solver = ramo::qp::QpSolver<kN, kM>;
 using Solution = ramo::qp::QpSolution<kN, kM>;
-constexpr int kProblems = 1000;
+constexpr int kProblems = ramo::test::kBenchSequenceLength;
 
 const std::vector<Problem>& sequence() {
   static const std::vector<Problem> seq = [] {
-    std::vector<Problem> s(kProblems);
-    std::mt19937_64 rng(20261213);
-    ControllerScene scene(rng);
-    auto b = std::make_unique<ramo::qp::QpBuilder<kN, kM>>();
-    for (int k = 0; k < kProblems; ++k) {
-      if (!scene.build(*b, s[static_cast<std::size_t>(k)])) std::abort();
-      scene.step(rng);
-    }
+    std::vector<Problem> s;
+    if (!ramo::test::controllerSequence(kProblems, ramo::test::kBenchSequenceSeed, s)) std::abort();
     return s;
   }();
   return seq;

@@ -3,7 +3,10 @@
 // builder each cycle (nq = 7 joints, nchi = 18 features, 12 soft equality rows, 15 soft
 // inequality rows with slacks, 45 hard rows, velocity bounds), drifting a little from one
 // cycle to the next. n = 40 variables, m = 60 general rows, about 15 active at the optimum.
+#include <cstdint>
+#include <memory>
 #include <random>
+#include <vector>
 
 #include "ramo/core/qp/qp_builder.hpp"
 
@@ -78,5 +81,26 @@ struct ControllerScene {
     return ok && b.finish() == qp::BuildStatus::kOk;
   }
 };
+
+/// The recorded sequence of bench_qp and of the work-counter test (test_qp_work): `count`
+/// problems of a ControllerScene seeded with `seed`, each one cycle after the previous.
+/// Returns false if the builder refused a row.
+template <int N, int M>
+[[nodiscard]] bool controllerSequence(int count, std::uint64_t seed, std::vector<qp::QpProblem<N, M>>& out) {
+  out.clear();
+  out.resize(static_cast<std::size_t>(count));  // default-constructed: build() sets every block read
+  std::mt19937_64 rng(seed);
+  ControllerScene scene(rng);
+  auto b = std::make_unique<qp::QpBuilder<N, M>>();
+  for (auto& p : out) {
+    if (!scene.build(*b, p)) return false;
+    scene.step(rng);
+  }
+  return true;
+}
+
+/// Seed and length of bench_qp's sequence.
+inline constexpr std::uint64_t kBenchSequenceSeed = 20261213;
+inline constexpr int kBenchSequenceLength = 1000;
 
 }  // namespace ramo::test

@@ -9,3 +9,6 @@ if(RAMO_BUILD_TOOLS)
   target_compile_definitions(test_cli_qp PRIVATE RAMO_CLI="$<TARGET_FILE:ramo>")
   add_dependencies(test_cli_qp ramo)
 endif()
+# Deterministic work counter (iteration totals on bench_qp's sequence vs. a committed baseline).
+ramo_add_test(test_qp_work SOURCES ${CMAKE_CURRENT_LIST_DIR}/qp_work_test.cpp LIBS ramo::core LABELS unit qp)
+target_include_directories(test_qp_work PRIVATE ${PROJECT_SOURCE_DIR}/tests)
