@@ -151,6 +151,9 @@ class QpSolver {
   void reflect(int k, VecN& v) const;                      // v = H_k v (k-th stored reflection)
   void lnormal(const Problem& p, int c, int sign);         // d_ = L^-1 n_c (no J needed)
   bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
+  void prepareBlocked();                                   // d_ = L^-1 n -> J' n (J not formed)
+  bool commitBlocked(int c, std::int8_t kind);             // new reflection + R column from J' n
+  void primalBlocked();                                    // z_ = J2 J2' n from d_ = J' n
   void solveBlocked(const Problem& p);                     // x_, u_ from L, the reflections, R
   void materializeJ();                                     // J = L^-T Q (Q = stored reflections)
   void computeNormal(const Problem& p, int c, int sign);  // d_ = J' n_c

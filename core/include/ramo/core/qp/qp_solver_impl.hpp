@@ -114,16 +114,24 @@ void QpSolver<NMax, MMax>::lnormal(const Problem& p, int c, int sign) {
 }
 
 template <int NMax, int MMax>
-bool QpSolver<NMax, MMax>::addBlocked(int c, std::int8_t kind) {
-  // Left-looking Householder QR of L^-1 N, one column at a time: the column d_ = L^-1 n_c
-  // gets the q stored reflections, then its own (J' N = [R; 0] with J = L^-T Q, as the
-  // one-at-a-time update of J would give, without touching J).
+void QpSolver<NMax, MMax>::prepareBlocked() {
+  // d_ = L^-1 n on entry; on exit d_ = J' n with J = L^-T Q S (what computeNormal gives
+  // once J is formed): the q stored reflections, then the signs of R's diagonal.
+  const int q = q_;
+  d_norm_ = d_.head(n_).norm();
+  for (int k = 0; k < q; ++k) reflect(k, d_);
+  for (int k = 0; k < q; ++k)
+    if (flip_[k] < 0) d_[k] = -d_[k];
+}
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::commitBlocked(int c, std::int8_t kind) {
+  // d_ = J' n (prepareBlocked): a new reflection of the tail and a new column of R, as
+  // addActive does to an explicit J (J' N = [R; 0] with J = L^-T Q S).
   const int n = n_;
   const int q = q_;
   const int rest = n - q;
   if (rest <= 0) return false;
-  d_norm_ = d_.head(n).norm();
-  for (int k = 0; k < q; ++k) reflect(k, d_);
   const double d2 = d_.segment(q, rest).norm();
   if (!(d2 > settings.dependence_tol * d_norm_)) return false;
   double tau = 0.0;
@@ -136,12 +144,33 @@ bool QpSolver<NMax, MMax>::addBlocked(int c, std::int8_t kind) {
   }
   tau_[q] = tau;
   flip_[q] = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
-  for (int k = 0; k < q; ++k) R_(k, q) = flip_[k] < 0 ? -d_[k] : d_[k];
+  R_.col(q).head(q) = d_.head(q);
   R_(q, q) = std::abs(beta);
   active_[q] = c;
   state_[c] = kind;
   ++q_;
   return true;
+}
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::addBlocked(int c, std::int8_t kind) {
+  // Left-looking Householder QR of L^-1 N, one column at a time: the column d_ = L^-1 n_c
+  // gets the q stored reflections, then its own (J' N = [R; 0] with J = L^-T Q, as the
+  // one-at-a-time update of J would give, without touching J).
+  if (n_ - q_ <= 0) return false;
+  prepareBlocked();
+  return commitBlocked(c, kind);
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::primalBlocked() {
+  // z_ = J2 J2' n = L^-T Q [0; d2] (d_ = J' n from prepareBlocked).
+  const int n = n_;
+  const int q = q_;
+  z_.head(q).setZero();
+  z_.segment(q, n - q) = d_.segment(q, n - q);
+  for (int k = q - 1; k >= 0; --k) reflect(k, z_);
+  backSolve(z_);
 }
 
 template <int NMax, int MMax>
@@ -474,7 +503,8 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   // Set-up of the working set without J: the equalities (never dropped), then the
   // remembered active set, as a left-looking Householder QR of L^-1 N (addBlocked); x and
   // the multipliers from products with L and the reflections (solveBlocked). J = L^-T Q is
-  // formed (materializeJ) only when the iteration has to change the active set.
+  // formed (materializeJ) only when a constraint has to be dropped (Givens rotations on J);
+  // adds before that go through L and the reflections too (prepareBlocked, primalBlocked).
   bool skipped_equality = false;
   for (int c = 0; c < n + m; ++c) {
     const bool eq = c < n ? p.lb[c] >= p.ub[c] : (p.lbA[c - n] >= p.ubA[c - n] && row_norm_[c - n] > 0.0);
@@ -496,7 +526,8 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   }
   const int n_eq_active = q_;
 
-  if (settings.warm_start) {
+  const bool warm_used = settings.warm_start && warm_count_ > 0;
+  if (warm_used) {
     for (int k = 0; k < warm_count_; ++k) {
       const int wid = warm_id_[k];
       const int c = wid < NMax ? (wid < n ? wid : -1) : (wid - NMax < m ? n + (wid - NMax) : -1);
@@ -551,7 +582,9 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       status = QpStatus::kIterationLimit;
       break;
     }
-    if (!j_ready_) materializeJ();
+    // A cold start drops constraints early (and then needs J anyway): form J at once; a
+    // warm start usually ends after an add or two, done without J.
+    if (!j_ready_ && !warm_used) materializeJ();
     const std::int8_t kind = sign > 0 ? kLower : kUpper;  // every equality is active or redundant
     double u_plus = 0.0;
     bool added = false;
@@ -562,12 +595,24 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
         break;
       }
       ++iter;
-      computeNormal(p, cp, sign);
+      // Without J (until the first drop) the products go through L and the reflections.
+      if (j_ready_) {
+        computeNormal(p, cp, sign);
+        d_norm_ = d_.head(n).norm();
+      } else {
+        lnormal(p, cp, sign);
+        prepareBlocked();
+      }
       const int q = q_;
-      d_norm_ = d_.head(n).norm();
       const double d2sq = d_.segment(q, n - q).squaredNorm();
       const bool dependent = !(std::sqrt(d2sq) > settings.dependence_tol * d_norm_);
-      if (!dependent) z_.head(n).noalias() = J_.block(0, q, n, n - q) * d_.segment(q, n - q);
+      if (!dependent) {
+        if (j_ready_) {
+          z_.head(n).noalias() = J_.block(0, q, n, n - q) * d_.segment(q, n - q);
+        } else {
+          primalBlocked();
+        }
+      }
       if (q > 0) {
         r_.head(q) = d_.head(q);
         R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
@@ -601,13 +646,14 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       if (!dependent) x_.head(n) += t * z_.head(n);
       if (t2 <= t1) {
         u_[q] = u_plus;
-        if (!addActive(cp, kind)) {
+        if (!(j_ready_ ? addActive(cp, kind) : commitBlocked(cp, kind))) {
           status = QpStatus::kNotConvex;
           break;
         }
         added = true;
       } else {
         u_[blocking] = 0.0;
+        if (!j_ready_) materializeJ();  // Givens rotations of a drop need the explicit J
         dropActive(blocking);
       }
     }
