@@ -109,13 +109,16 @@ struct QpSolution {
 /// Goldfarb–Idnani dual active-set solver with all storage inline (a few hundred KB for
 /// <64, 128>: construct it once at start-up, not on a small stack).
 ///
-/// solve(): Cholesky H = L L' once (only the dense block when `dense` is set),
-/// J = L^-T, then adds the most violated constraint each iteration, with a Householder
-/// update of J and a new column of the triangular R when a constraint enters and Givens
-/// rotations when one leaves (never refactorised). Warm start: the previous active set is
-/// re-added first (dependent ones skipped), the equality-constrained point and its
-/// multipliers are computed, constraints with negative multipliers are dropped one by
-/// one, and the ordinary dual iteration continues from that dual-feasible point.
+/// solve(): Cholesky H = L L' once (only the dense block when `dense` is set), then adds
+/// the most violated constraint each iteration, with a Householder reflection and a new
+/// column of the triangular R when a constraint enters and Givens rotations of J = L^-T Q
+/// and R when one leaves (never refactorised). Warm start: the previous active set is
+/// re-added first (dependent ones skipped) as a Householder QR of L^-1 N, the
+/// equality-constrained point and its multipliers are computed from L and the reflections,
+/// constraints with negative multipliers are dropped one by one, and the ordinary dual
+/// iteration continues from that dual-feasible point. J itself is formed only at the first
+/// drop (at once for a cold start), so a warm solve that keeps its active set never
+/// builds it.
 template <int NMax, int MMax>
 class QpSolver {
  public:
