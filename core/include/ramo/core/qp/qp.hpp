@@ -109,13 +109,16 @@ struct QpSolution {
 /// Goldfarb–Idnani dual active-set solver with all storage inline (a few hundred KB for
 /// <64, 128>: construct it once at start-up, not on a small stack).
 ///
-/// solve(): Cholesky H = L L' once (only the dense block when `dense` is set),
-/// J = L^-T, then adds the most violated constraint each iteration, with a Householder
-/// update of J and a new column of the triangular R when a constraint enters and Givens
-/// rotations when one leaves (never refactorised). Warm start: the previous active set is
-/// re-added first (dependent ones skipped), the equality-constrained point and its
-/// multipliers are computed, constraints with negative multipliers are dropped one by
-/// one, and the ordinary dual iteration continues from that dual-feasible point.
+/// solve(): Cholesky H = L L' once (only the dense block when `dense` is set), then adds
+/// the most violated constraint each iteration, with a Householder reflection and a new
+/// column of the triangular R when a constraint enters and Givens rotations of J = L^-T Q
+/// and R when one leaves (never refactorised). Warm start: the previous active set is
+/// re-added first (dependent ones skipped) as a Householder QR of L^-1 N, the
+/// equality-constrained point and its multipliers are computed from L and the reflections,
+/// constraints with negative multipliers are dropped one by one, and the ordinary dual
+/// iteration continues from that dual-feasible point. J itself is formed only at the first
+/// drop (at once for a cold start), so a warm solve that keeps its active set never
+/// builds it.
 template <int NMax, int MMax>
 class QpSolver {
  public:
@@ -145,7 +148,17 @@ class QpSolver {
 
   enum : std::int8_t { kInactive = 0, kLower = 1, kUpper = -1, kEquality = 2 };
 
-  bool factor(const Problem& p);
+  bool factor(const Problem& p);                           // H = L L' (dense block + diagonal tail)
+  void forwardSolve(VecN& y, int first) const;             // y = L^-1 y (y zero above `first`)
+  void backSolve(VecN& y) const;                           // y = L^-T y
+  void reflect(int k, VecN& v) const;                      // v = H_k v (k-th stored reflection)
+  void lnormal(const Problem& p, int c, int sign);         // d_ = L^-1 n_c (no J needed)
+  bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
+  void prepareBlocked();                                   // d_ = L^-1 n -> J' n (J not formed)
+  bool commitBlocked(int c, std::int8_t kind);             // new reflection + R column from J' n
+  void primalBlocked();                                    // z_ = J2 J2' n from d_ = J' n
+  void solveBlocked(const Problem& p);                     // x_, u_ from L, the reflections, R
+  void materializeJ();                                     // J = L^-T Q (Q = stored reflections)
   void computeNormal(const Problem& p, int c, int sign);  // d_ = J' n_c
   [[nodiscard]] double slack(const Problem& p, int c, int sign) const;
   [[nodiscard]] double rhs(const Problem& p, int c, int sign) const;
@@ -156,15 +169,18 @@ class QpSolver {
   void finish(const Problem& p, Solution& sol, const VecN& x);
   void remember();
 
-  MatN L_, J_, R_;
-  VecN x_, d_, z_, r_, u_, w_, best_x_;
+  MatN L_, J_, R_, W_;  // W_: Householder vectors of the set-up QR (column k below the diagonal)
+  VecN x_, d_, z_, r_, u_, w_, best_x_, tau_;
   VecM ax_, row_norm_;
+  Eigen::Matrix<int, MMax, 1> row_tail_;             // slack-column structure of row i (see solve)
   Eigen::Matrix<int, NMax, 1> active_;               // constraint ids (bound j -> j, row i -> n + i)
   Eigen::Matrix<std::int8_t, kCMax, 1> state_;     // kInactive / kLower / kUpper / kEquality
+  Eigen::Matrix<std::int8_t, NMax, 1> flip_;       // sign making R(k,k) > 0 for the set-up QR
   Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i
   Eigen::Matrix<std::int8_t, NMax, 1> warm_sign_;
   int warm_count_ = 0;
-  int n_ = 0, m_ = 0, q_ = 0;
+  int n_ = 0, m_ = 0, q_ = 0, nd_ = 0;
+  bool j_ready_ = false;  // J_ holds L^-T Q for the current active set
   double d_norm_ = 0.0;
 };
 
