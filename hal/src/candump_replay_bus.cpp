@@ -11,6 +11,7 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
     : deliver_errors_(options.deliver_error_frames), name_(options.interface) {
   std::size_t pos = 0;
   CandumpRecord rec;
+  bool have_first = false;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -23,14 +24,18 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
       issues_.push_back({lines_, r});
       continue;
     }
+    // The time base is the log's first record, before any filter: one log, one clock. (It
+    // used to be the first *selected* record, so skip_tx_lines or an interface whose first
+    // frame came later shifted every frame earlier by the skipped lead.)
+    if (!have_first) {
+      first_us_ = rec.time_us;
+      have_first = true;
+    }
     if (!options.interface.empty() && rec.ifaceName() != options.interface) continue;
     if (options.skip_tx_lines && rec.direction == 'T') continue;
     records_.push_back(rec);
   }
-  if (!records_.empty()) {
-    first_us_ = records_.front().time_us;
-    if (name_.empty()) name_ = std::string(records_.front().ifaceName());
-  }
+  if (!records_.empty() && name_.empty()) name_ = std::string(records_.front().ifaceName());
   if (name_.empty()) name_ = "replay";
 }
 

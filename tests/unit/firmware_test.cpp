@@ -214,12 +214,13 @@ TEST(Firmware, ReplayedEnableAndRunSessionReachesApproachAndCommandsTheSameMotio
 
   // The same application code against the log, on a simulated clock (no plant).
   auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
-  std::vector<std::unique_ptr<firmware::ReceivedOnlyBus>> replay;
+  std::vector<std::unique_ptr<hal::CandumpReplayBus>> replay;
   std::vector<hal::CanBus*> buses;
   for (const config::BusEntry& e : rig.bus.buses) {
-    hal::CandumpReplayOptions o;
-    o.interface = e.interface;
-    replay.push_back(std::make_unique<firmware::ReceivedOnlyBus>(std::make_unique<hal::CandumpReplayBus>(log, o)));
+    replay.push_back(std::make_unique<hal::CandumpReplayBus>(log, firmware::replayOptions(e.interface)));
+    if (!e.drives.empty()) {
+      EXPECT_GT(replay.back()->size(), 0u) << e.interface;
+    }
     buses.push_back(replay.back().get());
   }
   firmware::Application<SuctionDims> app(std::move(task), rig.bus, buses);

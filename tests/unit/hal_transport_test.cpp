@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <vector>
 #include <unistd.h>
 
 #include "ramo/hal/candump.hpp"
@@ -240,6 +241,68 @@ TEST(CandumpReplay, DeliversFramesWhenDueAndReportsMalformedLines) {
   CandumpReplayOptions rx_only = o;
   rx_only.skip_tx_lines = true;
   EXPECT_EQ(CandumpReplayBus(log, rx_only).size(), 4u);
+}
+
+// Regression: the time base used to be the first *selected* record, so with skip_tx_lines
+// (a log recorded with direction suffixes whose first lines are our own NMT commands)
+// every received frame came early by the skipped lead - a boot-up before the reset.
+TEST(CandumpReplay, SkipTxLinesKeepsTheLogTimeBase) {
+  const std::string log =
+      "(1000.000000) can0 000#8201 T\n"
+      "(1000.000000) can0 080# T\n"
+      "(1000.002000) can0 701#00 R\n"
+      "(1000.003000) can0 601#2B17100014000000 T\n"
+      "(1000.005000) can0 581#6017100000000000 R\n";
+  CandumpReplayOptions rx_only;
+  rx_only.skip_tx_lines = true;
+  CandumpReplayBus bus(log, rx_only);
+  ASSERT_EQ(bus.size(), 2u);
+  EXPECT_EQ(bus.durationUs(), 5000);
+  CanFrame f;
+  EXPECT_EQ(bus.receive(f), ReceiveResult::kEmpty);  // t = 0: only our own frames were on the bus
+  bus.advanceTo(1999);
+  EXPECT_EQ(bus.receive(f), ReceiveResult::kEmpty);
+  bus.advanceTo(2000);
+  ASSERT_EQ(bus.receive(f), ReceiveResult::kOk);
+  EXPECT_EQ(f.id, 0x701u);
+  bus.advanceTo(4999);
+  EXPECT_EQ(bus.receive(f), ReceiveResult::kEmpty);  // the SDO answer not before its request + 2 ms
+  bus.advanceTo(5000);
+  ASSERT_EQ(bus.receive(f), ReceiveResult::kOk);
+  EXPECT_EQ(f.id, 0x581u);
+  EXPECT_TRUE(bus.finished());
+
+  // Every received frame is due at the same time as in the unfiltered playback.
+  CandumpReplayBus all(log);
+  CandumpReplayBus rx(log, rx_only);
+  for (std::int64_t t = 0; t <= 6000; t += 500) {
+    all.advanceTo(t);
+    rx.advanceTo(t);
+    std::vector<std::uint32_t> want, got;
+    while (all.receive(f) == ReceiveResult::kOk) {
+      if (all.lastRecord()->direction != 'T') want.push_back(f.id);
+    }
+    while (rx.receive(f) == ReceiveResult::kOk) got.push_back(f.id);
+    EXPECT_EQ(got, want) << "t = " << t << " us";
+  }
+}
+
+TEST(CandumpReplay, InterfaceFilterKeepsTheLogTimeBase) {
+  const std::string log =
+      "(1000.000000) can0 080#\n"
+      "(1000.003000) can1 181#0000\n"
+      "(1000.004000) can0 182#0000\n";
+  CandumpReplayOptions o;
+  o.interface = "can1";
+  CandumpReplayBus bus(log, o);
+  ASSERT_EQ(bus.size(), 1u);
+  EXPECT_EQ(bus.durationUs(), 3000);
+  CanFrame f;
+  bus.advanceTo(2999);
+  EXPECT_EQ(bus.receive(f), ReceiveResult::kEmpty);  // can1 is 3 ms behind can0's first frame
+  bus.advanceTo(3000);
+  ASSERT_EQ(bus.receive(f), ReceiveResult::kOk);
+  EXPECT_EQ(f.id, 0x181u);
 }
 
 TEST(CandumpReplay, MissingFileIsReported) {

@@ -1,8 +1,10 @@
 #pragma once
 /// CandumpReplayBus: a CanBus that plays a `candump -l` log back against the cycle clock.
 /// The log is parsed once, at construction (the only allocation); receive() then hands
-/// out the frames whose timestamp is due: (record time - first record time) <= the time
-/// given to advanceTo(). Malformed lines are counted and kept with their line number.
+/// out the frames whose timestamp is due: (record time - time of the log's first record)
+/// <= the time given to advanceTo(). The time base is the first well-formed record of the
+/// whole log, before the interface and direction filters, so filtering never moves a frame
+/// in time. Malformed lines are counted and kept with their line number.
 
 #include <memory>
 #include <string>
@@ -44,7 +46,7 @@ class CandumpReplayBus final : public CanBus {
   [[nodiscard]] BusState state() const override { return state_; }
   [[nodiscard]] const BusCounters& counters() const override { return counters_; }
   [[nodiscard]] std::string_view name() const override { return name_; }
-  /// Cycle clock, µs since the first record of the log.
+  /// Cycle clock, µs since the first record of the log (any interface, either direction).
   void advanceTo(std::int64_t time_us) override { now_us_ = time_us; }
 
   /// Records selected for playback (after the interface / direction filters).
@@ -52,7 +54,7 @@ class CandumpReplayBus final : public CanBus {
   /// Records not yet delivered.
   [[nodiscard]] std::size_t remaining() const { return records_.size() - next_; }
   [[nodiscard]] bool finished() const { return next_ == records_.size(); }
-  /// Time of the last record, µs since the first (0 for an empty log).
+  /// Time of the last selected record, µs since the log's first record (0 when none is selected).
   [[nodiscard]] std::int64_t durationUs() const;
   /// Record that the last successful receive() returned (its interface and timestamp).
   [[nodiscard]] const CandumpRecord* lastRecord() const { return last_; }
