@@ -1,7 +1,25 @@
 # ramo::config — file loaders (URDF, task, bus, model, PCD) with file:line errors.
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
-find_package(yaml-cpp REQUIRED)
+find_package(yaml-cpp QUIET)
+if(NOT TARGET yaml-cpp AND CMAKE_CROSSCOMPILING)
+  # Cross build (aarch64): Debian's libyaml-cpp-dev is not Multi-Arch: same, so its :arm64
+  # package cannot sit beside the host's (installing it removes the host one). The headers
+  # are architecture-independent: use the host's (/usr/include, which Debian's cross g++
+  # searches) with the target's runtime library from libyaml-cpp0.7:arm64 (same version).
+  find_path(RAMO_YAML_CPP_INCLUDE_DIR yaml-cpp/yaml.h)
+  find_library(RAMO_YAML_CPP_LIBRARY NAMES yaml-cpp libyaml-cpp.so.0.7)
+  if(RAMO_YAML_CPP_INCLUDE_DIR AND RAMO_YAML_CPP_LIBRARY)
+    add_library(yaml-cpp SHARED IMPORTED)
+    set_target_properties(yaml-cpp PROPERTIES IMPORTED_LOCATION ${RAMO_YAML_CPP_LIBRARY}
+                                              INTERFACE_INCLUDE_DIRECTORIES ${RAMO_YAML_CPP_INCLUDE_DIR})
+    message(STATUS "yaml-cpp (cross): ${RAMO_YAML_CPP_LIBRARY} with the headers in ${RAMO_YAML_CPP_INCLUDE_DIR}")
+  endif()
+endif()
+if(NOT TARGET yaml-cpp)
+  message(FATAL_ERROR "yaml-cpp not found: install libyaml-cpp-dev (cross build: libyaml-cpp0.7:arm64 and the host's "
+                      "libyaml-cpp-dev), or configure with the config loaders off")
+endif()
 
 file(GLOB_RECURSE RAMO_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(ramo_config ${RAMO_CONFIG_SOURCES})

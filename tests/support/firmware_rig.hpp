@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,9 +45,15 @@ struct FirmwareRig {
   using App = firmware::Application<SuctionDims>;
   using VecJ = App::VecJ;
 
+  using EditTask = std::function<void(config::Task<SuctionDims>&)>;
+
   /// `record`: log every bus (both directions, " T"/" R" suffixes) into this writer.
-  explicit FirmwareRig(firmware::FirmwareOptions options = {}, hal::CandumpWriter* record = nullptr) {
+  /// `edit`: changes the loaded task before the application is built (e.g. a task the
+  /// loader would refuse).
+  explicit FirmwareRig(firmware::FirmwareOptions options = {}, hal::CandumpWriter* record = nullptr,
+                       const EditTask& edit = {}) {
     auto task = config::loadTask<SuctionDims>(firmwareSource("config/tasks/suction_sphere.yaml"));
+    if (edit) edit(*task);
     bus = config::loadAndCheckBusConfig(firmwareSource("config/buses/ur10e_3bus.yaml"));
     VecJ seed;
     seed << 0.3, -1.9, 1.9, -1.571, -1.571, 0.0;

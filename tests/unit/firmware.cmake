@@ -1,14 +1,17 @@
 # Firmware application (issue 9): supervisor, cycle executor, fault paths on simulated drives.
-if(RAMO_BUILD_TOOLS)
+# Built wherever the firmware is (the host presets, and the aarch64 cross build with
+# RAMO_BUILD_FIRMWARE=ON, where they run under qemu-aarch64). Tests that start threads stay
+# host-only: std::thread hangs under qemu-user on the CI host.
+if(TARGET ramo_firmware)
   ramo_add_test(test_firmware SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_test.cpp LIBS ramo::firmware LABELS unit)
   target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   add_test(NAME cli_firmware_bad_args COMMAND ramo-firmware --bogus)
   set_tests_properties(cli_firmware_bad_args PROPERTIES LABELS unit WILL_FAIL ON)
 endif()
-if(RAMO_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
+if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
   ramo_add_test(test_firmware_udp SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_udp_test.cpp LIBS ramo::firmware LABELS unit)
 endif()
-if(RAMO_BUILD_TOOLS)
+if(TARGET ramo_firmware)
   # The command line end to end against an empty log: start-up, the drives never answer,
   # --cycles 50 stops cleanly (exit 0) and prints the cycle statistics.
   add_test(NAME cli_firmware_replay_empty

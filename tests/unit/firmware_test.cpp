@@ -159,6 +159,60 @@ INSTANTIATE_TEST_SUITE_P(Paths, FirmwareFault,
                                            FaultCase{Inject::kSignal, fw_fault::kSignal, "sigterm"}),
                          [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
 
+// A really infeasible QP while the arm moves (the kQpFallback case above only feeds a NaN
+// pose, which the controller rejects before its QP). The task's manifold is a disk of
+// R = 5 cm whose (u, v) box [0.04, 0.05]^2 lies outside the circle (|(u, v)| >= 5.7 cm):
+// the loader refuses such a task, so it is built here. chi_am starts at the preferred
+// value, the centre, where the linearised circle row (eq. 14) and the box rows still
+// intersect; the hard box rows pull chi_am towards the box, and from |u| = |v| ~ 2.1 cm on
+// the two hard families of constraint 1 contradict each other: the solver reports
+// infeasible in the middle of the approach.
+TEST(Firmware, InfeasibleQpDuringMotionEndsInSafeStopWithinTheLimits) {
+  auto contradictoryManifold = [](config::Task<SuctionDims>& t) {
+    manifold::Disk disk;
+    disk.radius = 0.05;
+    disk.height = 0.04;  // the top of the sphere
+    t.manifold.surface = disk;
+    for (int i = 0; i < 2; ++i) {
+      t.manifold.bounds.lower[i] = 0.04;
+      t.manifold.bounds.upper[i] = 0.05;
+      t.manifold.bounds.preferred[i] = 0.0;
+      t.manifold.bounds.has_preferred[static_cast<std::size_t>(i)] = true;
+    }
+  };
+  test::FirmwareRig rig({}, nullptr, contradictoryManifold);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  double v_before = 0.0;
+  const int n = rig.stepUntil(
+      [&] {
+        if (rig.app->state() != SupervisorState::kApproach) return true;
+        v_before = rig.app->targetVelocity().norm();
+        return false;
+      },
+      5000);
+  ASSERT_LT(n, 5000) << "the QP never became infeasible";
+  std::printf("infeasible QP after %d approach cycles, target speed %.4f rad/s, chi_am (%.4f, %.4f)\n", n, v_before,
+              rig.app->controllerOutputs().chi[SuctionDims::kFeatures - 3],
+              rig.app->controllerOutputs().chi[SuctionDims::kFeatures - 2]);
+  EXPECT_GT(n, 50) << "infeasible from the start: not during motion";
+  EXPECT_GT(v_before, 1e-3) << "must be moving when the QP becomes infeasible";
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  const auto& out = rig.app->controllerOutputs();
+  EXPECT_EQ(out.qp_status, qp::QpStatus::kInfeasible);
+  EXPECT_TRUE(out.faults.has(Fault::kQpInfeasible));
+  EXPECT_TRUE(out.fallback);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kQpFallback);
+  EXPECT_GT(rig.app->targetVelocity().norm(), 0.0);  // still decelerating, not a jump to zero
+
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kQuickStop), 0u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
+  for (int j = 0; j < 6; ++j) EXPECT_FALSE(rig.app->drive(j).status().operational()) << j;
+}
+
 TEST(Firmware, StalePerceptionHoldsAndResumesWhenItComesBack) {
   firmware::FirmwareOptions o;
   o.perception_max_age_s = 0.05;

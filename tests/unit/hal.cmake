@@ -1,12 +1,13 @@
-# HAL unit tests (issue 8). The tools-dependent ones (bus.yaml, the ramo CLI) need RAMO_BUILD_TOOLS.
+# HAL unit tests (issue 8). The bus.yaml ones need the config loaders (ramo_config: the host
+# presets, and the aarch64 cross build with RAMO_BUILD_FIRMWARE=ON); the CLI part needs `ramo`.
 ramo_add_test(test_hal_transport SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_transport_test.cpp LIBS ramo::hal LABELS unit)
 ramo_add_test(test_hal_cia402 SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_cia402_test.cpp LIBS ramo::hal LABELS unit)
 target_include_directories(test_hal_cia402 PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 ramo_add_test(test_hal_skin SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_skin_test.cpp LIBS ramo::hal LABELS unit)
-if(RAMO_BUILD_TOOLS)
+if(TARGET ramo_config)
   ramo_add_test(test_hal_bus_config SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_bus_config_test.cpp LIBS ramo::config LABELS unit)
 endif()
-if(RAMO_BUILD_TOOLS)
+if(TARGET ramo_config)
   ramo_add_test(test_hal_enable_log SOURCES ${CMAKE_CURRENT_LIST_DIR}/hal_enable_log_test.cpp LIBS ramo::config LABELS unit)
   target_include_directories(test_hal_enable_log PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   if(TARGET ramo)
