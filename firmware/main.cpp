@@ -1,6 +1,7 @@
 // ramo-firmware: the cabinet application (docs/firmware.md).
 //   ramo-firmware --config DIR [--priority N] [--cpu N] ...     SocketCAN interfaces of bus.yaml
 //   ramo-firmware --task T.yaml --bus B.yaml --replay LOG        against a recorded candump log
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -169,9 +170,22 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
   }
   firmware::SupervisorState last = app->state();
   std::uint64_t n = 0;
+  // What was commanded (printed at exit): largest joint displacement from the first
+  // commanded target and largest target speed (fixed-size, allocation-free).
+  typename firmware::Application<D>::VecJ first_target = firmware::Application<D>::VecJ::Zero();
+  bool have_first = false;
+  double max_displacement = 0.0, max_speed = 0.0;
   for (;;) {
     app->runCycle(*clock);
     ++n;
+    if (app->commanding()) {
+      if (!have_first) {
+        first_target = app->targets();
+        have_first = true;
+      }
+      max_displacement = std::max(max_displacement, (app->targets() - first_target).cwiseAbs().maxCoeff());
+      max_speed = std::max(max_speed, app->targetVelocity().cwiseAbs().maxCoeff());
+    }
     if (app->state() != last) {
       last = app->state();
       std::fprintf(stderr, "ramo-firmware: cycle %llu: %s\n", static_cast<unsigned long long>(app->cycles()),
@@ -184,6 +198,11 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
     const std::uint32_t bit = 1u << b;
     if ((app->faults() & bit) != 0u) std::fprintf(stderr, "ramo-firmware: safe stop reason: %s\n", firmware::fwFaultText(bit));
   }
+  std::fprintf(stderr,
+               "ramo-firmware: commanded motion: %llu cycles in approach, max joint displacement %.6f rad, max joint "
+               "speed %.6f rad/s\n",
+               static_cast<unsigned long long>(app->cyclesIn(firmware::SupervisorState::kApproach)), max_displacement,
+               max_speed);
   firmware::printCycleStats(app->stats(), stderr);
   return (app->faults() & ~firmware::fw_fault::kSignal) == 0u ? 0 : 1;
 }

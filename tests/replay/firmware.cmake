@@ -1,0 +1,9 @@
+# The generator of tests/data/firmware_session.log (issue 9): a firmware session on the
+# simulated plant, recorded through the HAL's RecordingBus. A tool, not a test: run it
+# after a change that alters the enable sequence or the bus traffic, and commit the log.
+if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
+  add_executable(ramo_record_firmware_session ${CMAKE_CURRENT_LIST_DIR}/record_firmware_session.cpp)
+  target_link_libraries(ramo_record_firmware_session PRIVATE ramo::firmware ramo::options)
+  target_include_directories(ramo_record_firmware_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(ramo_record_firmware_session PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
