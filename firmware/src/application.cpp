@@ -308,16 +308,20 @@ void Application<D>::runCycle(Clock& clock, CycleHook* hook) {
   const std::int64_t now = clock.nowNs();
   const std::int64_t late = std::max<std::int64_t>(0, now - next_deadline_ns_);
   const std::int64_t t0 = monotonicNs();
-  cycle(now, late);
+  cycle(now, std::max(late, missed_ns_));
   const std::int64_t compute = monotonicNs() - t0;
+  next_deadline_ns_ += period_ns_;
+  const std::int64_t after = clock.nowNs();
+  // Did this cycle end after the deadline of the next one? (Measured on the cycle clock;
+  // the realignment below would hide it from the next wake-up's lateness.)
+  missed_ns_ = std::max<std::int64_t>(0, after - next_deadline_ns_);
   stats_.cycles += 1;
   stats_.compute.add(compute);
   stats_.lateness.add(late);
   stats_.worst_lateness_ns = std::max(stats_.worst_lateness_ns, late);
   stats_.worst_compute_ns = std::max(stats_.worst_compute_ns, compute);
-  if (late > period_ns_ || compute > period_ns_) stats_.overruns += 1;
-  next_deadline_ns_ += period_ns_;
-  const std::int64_t after = clock.nowNs();
+  stats_.worst_miss_ns = std::max(stats_.worst_miss_ns, missed_ns_);
+  if (late > period_ns_ || compute > period_ns_ || missed_ns_ > 0) stats_.overruns += 1;
   while (next_deadline_ns_ < after) {  // realign after an overrun: drop the missed deadlines
     next_deadline_ns_ += period_ns_;
     stats_.skipped_deadlines += 1;

@@ -47,9 +47,9 @@ void printHistogram(const char* name, const CycleHistogram& h, std::FILE* out) {
 }  // namespace
 
 void printCycleStats(const CycleStats& s, std::FILE* out) {
-  std::fprintf(out, "cycles %" PRIu64 ", overruns %" PRIu64 ", skipped deadlines %" PRIu64 ", worst lateness %.1f us, worst compute %.1f us\n",
+  std::fprintf(out, "cycles %" PRIu64 ", overruns %" PRIu64 ", skipped deadlines %" PRIu64 ", worst lateness %.1f us, worst compute %.1f us, worst deadline miss %.1f us\n",
                s.cycles, s.overruns, s.skipped_deadlines, static_cast<double>(s.worst_lateness_ns) * 1e-3,
-               static_cast<double>(s.worst_compute_ns) * 1e-3);
+               static_cast<double>(s.worst_compute_ns) * 1e-3, static_cast<double>(s.worst_miss_ns) * 1e-3);
   printHistogram("compute", s.compute, out);
   printHistogram("lateness", s.lateness, out);
 }

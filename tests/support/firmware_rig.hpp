@@ -80,7 +80,7 @@ struct FirmwareRig {
 
   /// One executor cycle + plant step; checks every commanded step against the limits.
   void step() {
-    app->runCycle(clock, plant.get());
+    app->runCycle(*run_clock, plant.get());
     const VecJ& t = app->targets();
     if (app->commanding()) {
       if (have_prev) {
@@ -121,6 +121,7 @@ struct FirmwareRig {
   std::vector<std::unique_ptr<hal::RecordingBus>> recorders;
   std::unique_ptr<App> app;
   firmware::SimulatedClock clock;
+  firmware::Clock* run_clock = &clock;  ///< the executor's clock in step() (a test may swap it)
   VecJ q0 = VecJ::Zero();
   Pose object;
   std::vector<std::string> names;

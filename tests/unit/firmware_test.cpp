@@ -213,6 +213,58 @@ TEST(Firmware, InfeasibleQpDuringMotionEndsInSafeStopWithinTheLimits) {
   for (int j = 0; j < 6; ++j) EXPECT_FALSE(rig.app->drive(j).status().operational()) << j;
 }
 
+// A simulated clock on which one cycle "takes" slow_ns: the clock reads after the cycle
+// (the executor's second read after a wake-up) are that much later.
+class SlowCycleClock final : public firmware::Clock {
+ public:
+  [[nodiscard]] std::int64_t nowNs() override {
+    if (reads_++ == 1 && slow_ns_ > 0) {
+      now_ns_ += slow_ns_;
+      slow_ns_ = 0;
+    }
+    return now_ns_;
+  }
+  void sleepUntil(std::int64_t deadline_ns) override {
+    if (deadline_ns > now_ns_) now_ns_ = deadline_ns;
+    reads_ = 0;
+  }
+  void slowNextCycle(std::int64_t ns) { slow_ns_ = ns; }
+
+ private:
+  std::int64_t now_ns_ = 0, slow_ns_ = 0;
+  int reads_ = 0;
+};
+
+// A cycle whose computation overruns (10 ms): the executor drops the deadlines it covered,
+// so the next wake-up is on time; the watchdog must still see the missed deadline.
+TEST(Firmware, ComputeOverrunPastTheWatchdogEndsInSafeStop) {
+  test::FirmwareRig rig;
+  SlowCycleClock slow;
+  rig.run_clock = &slow;
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  for (int k = 0; k < 800; ++k) rig.step();
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  ASSERT_GT(rig.app->targetVelocity().norm(), 1e-3);
+  slow.slowNextCycle(3000000);  // 3 ms: 2 ms past the next deadline, under the 5 ms watchdog
+  for (int k = 0; k < 5; ++k) rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+  EXPECT_EQ(rig.app->stats().worst_miss_ns, 2000000);
+  EXPECT_EQ(rig.app->stats().worst_lateness_ns, 0);  // every wake-up was on time
+  slow.slowNextCycle(10000000);  // 10 ms
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);  // the overrun shows after the cycle
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kWatchdog);
+  EXPECT_EQ(rig.app->stats().worst_lateness_ns, 0);
+  EXPECT_EQ(rig.app->stats().worst_miss_ns, 9000000);
+  EXPECT_GE(rig.app->stats().overruns, 2u);  // (+ any real compute > 1 ms on a loaded machine)
+  EXPECT_EQ(rig.app->stats().skipped_deadlines, 2u + 9u);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+}
+
 TEST(Firmware, StalePerceptionHoldsAndResumesWhenItComesBack) {
   firmware::FirmwareOptions o;
   o.perception_max_age_s = 0.05;

@@ -69,12 +69,16 @@ class Application {
   Application(const Application&) = delete;
   Application& operator=(const Application&) = delete;
 
-  /// One cycle at cycle-clock time `now_ns`; `lateness_ns` is how late the wake-up was
-  /// (watchdog). Allocation-free.
+  /// One cycle at cycle-clock time `now_ns`; `lateness_ns` is how late the cycle is for
+  /// the watchdog (runCycle: the wake-up lateness, or how far the previous cycle ran past
+  /// its next deadline, whichever is larger). Allocation-free.
   void cycle(std::int64_t now_ns, std::int64_t lateness_ns = 0);
 
   /// Sleeps until the next deadline on `clock`, runs one cycle, accounts it, then calls
-  /// the hook. The first call starts the schedule at clock.nowNs(). Allocation-free.
+  /// the hook. The first call starts the schedule at clock.nowNs(). A cycle that ends after
+  /// the next deadline (a compute overrun: the deadlines it covered are dropped, so the next
+  /// wake-up is on time) counts for the watchdog of the next cycle by how far it ran over.
+  /// Allocation-free.
   void runCycle(Clock& clock, CycleHook* hook = nullptr);
   /// runCycle() until kStopped (or kDone with `stop_when_done`) or `max_cycles` (0: no
   /// limit). Returns the cycles run.
@@ -149,6 +153,7 @@ class Application {
   CycleStats stats_;
   bool scheduled_ = false;
   std::int64_t next_deadline_ns_ = 0;
+  std::int64_t missed_ns_ = 0;  ///< how far the last cycle ended after its next deadline (watchdog)
   std::int64_t period_ns_ = 1000000;
 };
 

@@ -34,10 +34,11 @@ class CycleHistogram {
 
 struct CycleStats {
   std::uint64_t cycles = 0;
-  std::uint64_t overruns = 0;          ///< wake-ups later than one period after their deadline, or compute > period
+  std::uint64_t overruns = 0;          ///< wake-ups later than one period after their deadline, compute > period, or a cycle that ended after the next deadline
   std::uint64_t skipped_deadlines = 0; ///< deadlines dropped to realign after an overrun
   std::int64_t worst_lateness_ns = 0;  ///< worst wake-up lateness
   std::int64_t worst_compute_ns = 0;
+  std::int64_t worst_miss_ns = 0;      ///< worst end of a cycle after the next deadline, on the cycle clock (0: never)
   CycleHistogram compute{10000};       ///< compute time of a cycle, 10 µs bins to 1 ms
   CycleHistogram lateness{10000};      ///< wake-up lateness
 };
