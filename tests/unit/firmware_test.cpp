@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <limits>
 
 #include "firmware_rig.hpp"
 #include "ramo/firmware/replay.hpp"
+#include "ramo/firmware/signals.hpp"
 
 namespace ramo {
 namespace {
@@ -263,6 +265,41 @@ TEST(Firmware, ComputeOverrunPastTheWatchdogEndsInSafeStop) {
   ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
   EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
   EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+}
+
+// The process signals themselves (the FirmwareFault sigterm case sets the flag directly):
+// ramo-firmware's handlers, SIGUSR1 prints the statistics between two cycles, SIGTERM during
+// motion safe-stops.
+TEST(Firmware, RealSigtermDuringMotionSafeStopsAndSigusr1PrintsTheStatistics) {
+  firmware::installSignalHandlers();
+  firmware::stopFlag().store(false);
+  firmware::reportFlag().store(false);
+  firmware::FirmwareOptions o;
+  o.stop_flag = &firmware::stopFlag();
+  o.report_flag = &firmware::reportFlag();
+  test::FirmwareRig rig(o);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  for (int k = 0; k < 800; ++k) rig.step();
+  ASSERT_GT(rig.app->targetVelocity().norm(), 1e-3);
+
+  ASSERT_EQ(std::raise(SIGUSR1), 0);
+  ::testing::internal::CaptureStderr();
+  rig.step();
+  const std::string report = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(report.find("cycles " + std::to_string(rig.app->cycles()) + ", overruns"), std::string::npos) << report;
+  EXPECT_NE(report.find("compute: n="), std::string::npos) << report;
+  EXPECT_FALSE(firmware::reportFlag().load());
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+
+  ASSERT_EQ(std::raise(SIGTERM), 0);  // the process survives: the handler only sets the flag
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kSignal);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  firmware::stopFlag().store(false);
 }
 
 TEST(Firmware, StalePerceptionHoldsAndResumesWhenItComesBack) {
