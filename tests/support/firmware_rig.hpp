@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,9 +45,15 @@ struct FirmwareRig {
   using App = firmware::Application<SuctionDims>;
   using VecJ = App::VecJ;
 
+  using EditTask = std::function<void(config::Task<SuctionDims>&)>;
+
   /// `record`: log every bus (both directions, " T"/" R" suffixes) into this writer.
-  explicit FirmwareRig(firmware::FirmwareOptions options = {}, hal::CandumpWriter* record = nullptr) {
+  /// `edit`: changes the loaded task before the application is built (e.g. a task the
+  /// loader would refuse).
+  explicit FirmwareRig(firmware::FirmwareOptions options = {}, hal::CandumpWriter* record = nullptr,
+                       const EditTask& edit = {}) {
     auto task = config::loadTask<SuctionDims>(firmwareSource("config/tasks/suction_sphere.yaml"));
+    if (edit) edit(*task);
     bus = config::loadAndCheckBusConfig(firmwareSource("config/buses/ur10e_3bus.yaml"));
     VecJ seed;
     seed << 0.3, -1.9, 1.9, -1.571, -1.571, 0.0;
@@ -73,7 +80,7 @@ struct FirmwareRig {
 
   /// One executor cycle + plant step; checks every commanded step against the limits.
   void step() {
-    app->runCycle(clock, plant.get());
+    app->runCycle(*run_clock, plant.get());
     const VecJ& t = app->targets();
     if (app->commanding()) {
       if (have_prev) {
@@ -114,6 +121,7 @@ struct FirmwareRig {
   std::vector<std::unique_ptr<hal::RecordingBus>> recorders;
   std::unique_ptr<App> app;
   firmware::SimulatedClock clock;
+  firmware::Clock* run_clock = &clock;  ///< the executor's clock in step() (a test may swap it)
   VecJ q0 = VecJ::Zero();
   Pose object;
   std::vector<std::string> names;

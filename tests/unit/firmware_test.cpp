@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <limits>
 
 #include "firmware_rig.hpp"
 #include "ramo/firmware/replay.hpp"
+#include "ramo/firmware/signals.hpp"
 
 namespace ramo {
 namespace {
@@ -159,6 +161,147 @@ INSTANTIATE_TEST_SUITE_P(Paths, FirmwareFault,
                                            FaultCase{Inject::kSignal, fw_fault::kSignal, "sigterm"}),
                          [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
 
+// A really infeasible QP while the arm moves (the kQpFallback case above only feeds a NaN
+// pose, which the controller rejects before its QP). The task's manifold is a disk of
+// R = 5 cm whose (u, v) box [0.04, 0.05]^2 lies outside the circle (|(u, v)| >= 5.7 cm):
+// the loader refuses such a task, so it is built here. chi_am starts at the preferred
+// value, the centre, where the linearised circle row (eq. 14) and the box rows still
+// intersect; the hard box rows pull chi_am towards the box, and from |u| = |v| ~ 2.1 cm on
+// the two hard families of constraint 1 contradict each other: the solver reports
+// infeasible in the middle of the approach.
+TEST(Firmware, InfeasibleQpDuringMotionEndsInSafeStopWithinTheLimits) {
+  auto contradictoryManifold = [](config::Task<SuctionDims>& t) {
+    manifold::Disk disk;
+    disk.radius = 0.05;
+    disk.height = 0.04;  // the top of the sphere
+    t.manifold.surface = disk;
+    for (int i = 0; i < 2; ++i) {
+      t.manifold.bounds.lower[i] = 0.04;
+      t.manifold.bounds.upper[i] = 0.05;
+      t.manifold.bounds.preferred[i] = 0.0;
+      t.manifold.bounds.has_preferred[static_cast<std::size_t>(i)] = true;
+    }
+  };
+  test::FirmwareRig rig({}, nullptr, contradictoryManifold);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  double v_before = 0.0;
+  const int n = rig.stepUntil(
+      [&] {
+        if (rig.app->state() != SupervisorState::kApproach) return true;
+        v_before = rig.app->targetVelocity().norm();
+        return false;
+      },
+      5000);
+  ASSERT_LT(n, 5000) << "the QP never became infeasible";
+  std::printf("infeasible QP after %d approach cycles, target speed %.4f rad/s, chi_am (%.4f, %.4f)\n", n, v_before,
+              rig.app->controllerOutputs().chi[SuctionDims::kFeatures - 3],
+              rig.app->controllerOutputs().chi[SuctionDims::kFeatures - 2]);
+  EXPECT_GT(n, 50) << "infeasible from the start: not during motion";
+  EXPECT_GT(v_before, 1e-3) << "must be moving when the QP becomes infeasible";
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  const auto& out = rig.app->controllerOutputs();
+  EXPECT_EQ(out.qp_status, qp::QpStatus::kInfeasible);
+  EXPECT_TRUE(out.faults.has(Fault::kQpInfeasible));
+  EXPECT_TRUE(out.fallback);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kQpFallback);
+  EXPECT_GT(rig.app->targetVelocity().norm(), 0.0);  // still decelerating, not a jump to zero
+
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kQuickStop), 0u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
+  for (int j = 0; j < 6; ++j) EXPECT_FALSE(rig.app->drive(j).status().operational()) << j;
+}
+
+// A simulated clock on which one cycle "takes" slow_ns: the clock reads after the cycle
+// (the executor's second read after a wake-up) are that much later.
+class SlowCycleClock final : public firmware::Clock {
+ public:
+  [[nodiscard]] std::int64_t nowNs() override {
+    if (reads_++ == 1 && slow_ns_ > 0) {
+      now_ns_ += slow_ns_;
+      slow_ns_ = 0;
+    }
+    return now_ns_;
+  }
+  void sleepUntil(std::int64_t deadline_ns) override {
+    if (deadline_ns > now_ns_) now_ns_ = deadline_ns;
+    reads_ = 0;
+  }
+  void slowNextCycle(std::int64_t ns) { slow_ns_ = ns; }
+
+ private:
+  std::int64_t now_ns_ = 0, slow_ns_ = 0;
+  int reads_ = 0;
+};
+
+// A cycle whose computation overruns (10 ms): the executor drops the deadlines it covered,
+// so the next wake-up is on time; the watchdog must still see the missed deadline.
+TEST(Firmware, ComputeOverrunPastTheWatchdogEndsInSafeStop) {
+  test::FirmwareRig rig;
+  SlowCycleClock slow;
+  rig.run_clock = &slow;
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  for (int k = 0; k < 800; ++k) rig.step();
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  ASSERT_GT(rig.app->targetVelocity().norm(), 1e-3);
+  slow.slowNextCycle(3000000);  // 3 ms: 2 ms past the next deadline, under the 5 ms watchdog
+  for (int k = 0; k < 5; ++k) rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+  EXPECT_EQ(rig.app->stats().worst_miss_ns, 2000000);
+  EXPECT_EQ(rig.app->stats().worst_lateness_ns, 0);  // every wake-up was on time
+  slow.slowNextCycle(10000000);  // 10 ms
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);  // the overrun shows after the cycle
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kWatchdog);
+  EXPECT_EQ(rig.app->stats().worst_lateness_ns, 0);
+  EXPECT_EQ(rig.app->stats().worst_miss_ns, 9000000);
+  EXPECT_GE(rig.app->stats().overruns, 2u);  // (+ any real compute > 1 ms on a loaded machine)
+  EXPECT_EQ(rig.app->stats().skipped_deadlines, 2u + 9u);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+}
+
+// The process signals themselves (the FirmwareFault sigterm case sets the flag directly):
+// ramo-firmware's handlers, SIGUSR1 prints the statistics between two cycles, SIGTERM during
+// motion safe-stops.
+TEST(Firmware, RealSigtermDuringMotionSafeStopsAndSigusr1PrintsTheStatistics) {
+  firmware::installSignalHandlers();
+  firmware::stopFlag().store(false);
+  firmware::reportFlag().store(false);
+  firmware::FirmwareOptions o;
+  o.stop_flag = &firmware::stopFlag();
+  o.report_flag = &firmware::reportFlag();
+  test::FirmwareRig rig(o);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  for (int k = 0; k < 800; ++k) rig.step();
+  ASSERT_GT(rig.app->targetVelocity().norm(), 1e-3);
+
+  ASSERT_EQ(std::raise(SIGUSR1), 0);
+  ::testing::internal::CaptureStderr();
+  rig.step();
+  const std::string report = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(report.find("cycles " + std::to_string(rig.app->cycles()) + ", overruns"), std::string::npos) << report;
+  EXPECT_NE(report.find("compute: n="), std::string::npos) << report;
+  EXPECT_FALSE(firmware::reportFlag().load());
+  EXPECT_EQ(rig.app->state(), SupervisorState::kApproach);
+
+  ASSERT_EQ(std::raise(SIGTERM), 0);  // the process survives: the handler only sets the flag
+  rig.step();
+  EXPECT_EQ(rig.app->state(), SupervisorState::kSafeStop);
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kStopped, 5000), 5000);
+  EXPECT_EQ(rig.app->faults(), fw_fault::kSignal);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  firmware::stopFlag().store(false);
+}
+
 TEST(Firmware, StalePerceptionHoldsAndResumesWhenItComesBack) {
   firmware::FirmwareOptions o;
   o.perception_max_age_s = 0.05;
@@ -214,12 +357,13 @@ TEST(Firmware, ReplayedEnableAndRunSessionReachesApproachAndCommandsTheSameMotio
 
   // The same application code against the log, on a simulated clock (no plant).
   auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
-  std::vector<std::unique_ptr<firmware::ReceivedOnlyBus>> replay;
+  std::vector<std::unique_ptr<hal::CandumpReplayBus>> replay;
   std::vector<hal::CanBus*> buses;
   for (const config::BusEntry& e : rig.bus.buses) {
-    hal::CandumpReplayOptions o;
-    o.interface = e.interface;
-    replay.push_back(std::make_unique<firmware::ReceivedOnlyBus>(std::make_unique<hal::CandumpReplayBus>(log, o)));
+    replay.push_back(std::make_unique<hal::CandumpReplayBus>(log, firmware::replayOptions(e.interface)));
+    if (!e.drives.empty()) {
+      EXPECT_GT(replay.back()->size(), 0u) << e.interface;
+    }
     buses.push_back(replay.back().get());
   }
   firmware::Application<SuctionDims> app(std::move(task), rig.bus, buses);
