@@ -19,6 +19,7 @@ host_pkgs=(
 cross_pkgs=(
   g++-aarch64-linux-gnu qemu-user
   libc6-dev:arm64 libstdc++-12-dev:arm64 libccd-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64
+  liburdfdom-dev:arm64 libtinyxml2-dev:arm64 libconsole-bridge-dev:arm64 libyaml-cpp0.7:arm64
 )
 
 want=("${host_pkgs[@]}")
