@@ -220,7 +220,18 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
       if (options_.start_when_ready && in_.object_known) {
         in_.q = target_;  // start the task from the position the drives hold (no jump)
         in_.qd.setZero();
-        if (ctl_->start(in_) == ControllerStatus::kOk) {
+        // Warm-up: one discarded step from the started task, then start() again (it
+        // resets chi, the profile and the QP's warm start). The first step of a freshly
+        // built controller touches its storage and code for the first time and takes
+        // 3-5x a normal cycle (bench_controller, first_us: ~0.25 ms against ~0.05 ms);
+        // paying that here, in a cycle without motion, keeps the first Approach cycle
+        // like every other. Deterministic: the same inputs give the same warm-up.
+        bool started = ctl_->start(in_) == ControllerStatus::kOk;
+        if (started) {
+          ctl_->step(in_, warm_up_out_);
+          started = ctl_->start(in_) == ControllerStatus::kOk;
+        }
+        if (started) {
           enter(SupervisorState::kApproach);
         } else {
           safeStop(fw_fault::kTaskStart);

@@ -6,9 +6,12 @@
 // is reported on its own (first_us): it touches the controller's static storage for the
 // first time and starts the QP cold. Like the firmware (rt_setup.cpp), the run locks and
 // so prefaults all memory (mlockall) after building the scene when that is permitted
-// (counter memory_locked); without it the first cycle pays the page faults of the
-// controller's storage (~0.45 ms here, ~0.23 ms with it; later repetitions' first cycles
-// ~0.08 ms: the rest is the process's first use of its data, not the cold QP start).
+// (counter memory_locked), and, like the firmware at Ready -> Approach, makes one discarded
+// warm-up step and start()s again. Without the lock the first cycle paid the page faults of
+// the controller's storage (~0.45 ms here); with it but without the warm-up
+// (BM_ControllerCyclesNoWarmUp run alone, first in its process) the first use of that
+// storage and code still cost 0.23-0.6 ms;
+// with both, the first cycle is ~0.05 ms, a cold QP start.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -61,7 +64,7 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
+void controllerCycles(benchmark::State& st, std::int64_t (*clock)(), bool warm_up = true) {
   auto cfg = ramo::test::suctionConfig();
   cfg.clock_ns = clock;
   for (auto _ : st) {
@@ -70,6 +73,13 @@ void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
     ramo::test::SuctionController::Outputs out;
     std::vector<double> total, kin, man, traj, dist, build, solve, iters, rows;
     for (auto* v : {&total, &kin, &man, &traj, &dist, &build, &solve, &iters, &rows}) v->reserve(10000);
+    // The firmware's warm-up at Ready -> Approach (application.cpp): one discarded step,
+    // then start() again. first_us is then the first cycle of a started approach.
+    if (warm_up) {
+      ramo::test::SuctionController::Outputs discarded;
+      scene.controller->step(in, discarded);
+      if (scene.controller->start(in) != ramo::ControllerStatus::kOk) std::abort();
+    }
     const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
     for (int k = 0; k < 10000; ++k) {
       in.t = k * cfg.dt;
@@ -105,8 +115,10 @@ void controllerCycles(benchmark::State& st, std::int64_t (*clock)()) {
 }
 void BM_ControllerCycles(benchmark::State& st) { controllerCycles(st, &nowNs); }
 void BM_ControllerCyclesThreadCpu(benchmark::State& st) { controllerCycles(st, &threadCpuNs); }
+void BM_ControllerCyclesNoWarmUp(benchmark::State& st) { controllerCycles(st, &nowNs, false); }
 BENCHMARK(BM_ControllerCycles)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ControllerCyclesThreadCpu)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ControllerCyclesNoWarmUp)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

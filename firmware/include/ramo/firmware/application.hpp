@@ -149,6 +149,7 @@ class Application {
   VecJ v_max_ = VecJ::Zero(), a_max_ = VecJ::Zero(), lower_ = VecJ::Zero(), upper_ = VecJ::Zero();
   typename Ctl::Inputs in_;
   typename Ctl::Outputs out_;
+  typename Ctl::Outputs warm_up_out_;  ///< the discarded warm-up step of Ready -> Approach
 
   CycleStats stats_;
   bool scheduled_ = false;
