@@ -156,6 +156,8 @@ class QpSolver {
   bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
   void prepareBlocked();                                   // d_ = L^-1 n -> J' n (J not formed)
   bool commitBlocked(int c, std::int8_t kind);             // new reflection + R column from J' n
+  bool tailReflection(double& tau, double& beta);          // reflection of d_'s tail; false if dependent
+  void appendActive(int c, std::int8_t kind, double r_qq); // R column from d_, constraint c active
   void primalBlocked();                                    // z_ = J2 J2' n from d_ = J' n
   void solveBlocked(const Problem& p);                     // x_, u_ from L, the reflections, R
   void materializeJ();                                     // J = L^-T Q (Q = stored reflections)

@@ -128,28 +128,45 @@ template <int NMax, int MMax>
 bool QpSolver<NMax, MMax>::commitBlocked(int c, std::int8_t kind) {
   // d_ = J' n (prepareBlocked): a new reflection of the tail and a new column of R, as
   // addActive does to an explicit J (J' N = [R; 0] with J = L^-T Q S).
-  const int n = n_;
   const int q = q_;
-  const int rest = n - q;
+  const int rest = n_ - q;
+  double tau = 0.0;
+  double beta = 0.0;
+  if (!tailReflection(tau, beta)) return false;
+  if (rest > 1) W_.col(q).segment(q + 1, rest - 1) = d_.segment(q + 1, rest - 1);
+  tau_[q] = tau;
+  flip_[q] = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+  appendActive(c, kind, std::abs(beta));
+  return true;
+}
+
+template <int NMax, int MMax>
+bool QpSolver<NMax, MMax>::tailReflection(double& tau, double& beta) {
+  // The Householder reflection that zeroes d_(q+1 ..): false when the new column depends
+  // on the active ones. The essential part stays in d_(q+1 ..), beta is the new R(q, q)
+  // up to its sign. Shared by the explicit-J add and the blocked (J-free) add.
+  const int q = q_;
+  const int rest = n_ - q;
   if (rest <= 0) return false;
   const double d2 = d_.segment(q, rest).norm();
   if (!(d2 > settings.dependence_tol * d_norm_)) return false;
-  double tau = 0.0;
-  double beta = 0.0;
+  tau = 0.0;
   if (rest > 1) {
     d_.segment(q, rest).makeHouseholderInPlace(tau, beta);
-    W_.col(q).segment(q + 1, rest - 1) = d_.segment(q + 1, rest - 1);
   } else {
     beta = d_[q];
   }
-  tau_[q] = tau;
-  flip_[q] = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+  return true;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::appendActive(int c, std::int8_t kind, double r_qq) {
+  const int q = q_;
   R_.col(q).head(q) = d_.head(q);
-  R_(q, q) = std::abs(beta);
+  R_(q, q) = r_qq;
   active_[q] = c;
   state_[c] = kind;
   ++q_;
-  return true;
 }
 
 template <int NMax, int MMax>
@@ -261,26 +278,15 @@ bool QpSolver<NMax, MMax>::addActive(int c, std::int8_t kind) {
   const int n = n_;
   const int q = q_;
   const int rest = n - q;
-  if (rest <= 0) return false;
-  const double d2 = d_.segment(q, rest).norm();
-  if (!(d2 > settings.dependence_tol * d_norm_)) return false;
   double tau = 0.0;
   double beta = 0.0;
-  if (rest > 1) {
-    d_.segment(q, rest).makeHouseholderInPlace(tau, beta);
-    J_.block(0, q, n, rest).applyHouseholderOnTheRight(d_.segment(q + 1, rest - 1), tau, w_.data());
-  } else {
-    beta = d_[q];
-  }
+  if (!tailReflection(tau, beta)) return false;
+  if (rest > 1) J_.block(0, q, n, rest).applyHouseholderOnTheRight(d_.segment(q + 1, rest - 1), tau, w_.data());
   if (beta < 0.0) {
     J_.col(q).head(n) = -J_.col(q).head(n);
     beta = -beta;
   }
-  R_.col(q).head(q) = d_.head(q);
-  R_(q, q) = beta;
-  active_[q] = c;
-  state_[c] = kind;
-  ++q_;
+  appendActive(c, kind, beta);
   return true;
 }
 
