@@ -16,6 +16,10 @@ struct SimOptions {
   std::string out_dir;    ///< where the files go ("" = write nothing)
   bool realtime = false;  ///< pace the simulated clock to the wall clock
   bool progress = false;  ///< a progress bar on stderr
+  /// Also write the run as a replayable session into out_dir (docs/recording.md):
+  /// session.yaml, bus.log.gz, perception.bin.gz and golden.txt.gz (the commands this run
+  /// sent, for `ramo session replay` and tests/replay).
+  bool record = false;
 };
 
 struct SimResult {
