@@ -70,6 +70,8 @@ Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config:
                                     std::to_string(cells));
     }
   }
+  if (options_.clock_ns != nullptr) task_->config.clock_ns = options_.clock_ns;  // Outputs::timing too
+  clock_ns_ = task_->config.clock_ns;
   if (ctl_->configure(task_->chain, task_->model, task_->deformation, task_->manifold, task_->config) != ControllerStatus::kOk) {
     throw config::ConfigError(task_->description.file, 0, "the controller refused the task's configuration");
   }
@@ -142,6 +144,10 @@ void Application<D>::safeStop(std::uint32_t reason) {
 
 template <class D>
 void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
+  // Timing (FirmwareOptions::clock_ns): a branch per mark when off, a clock read when on.
+  std::int64_t (*const clock)() = clock_ns_;
+  const std::int64_t t_begin = clock != nullptr ? clock() : 0;
+  if (clock != nullptr) timing_ = CycleTiming{};
   const std::int64_t now_us = now_ns / 1000;
   // 1. Drain every bus into its drives and the skin decoder; update the drives.
   for (std::size_t b = 0; b < buses_.size(); ++b) {
@@ -180,6 +186,9 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
       in_.skin[static_cast<std::size_t>(i)] = {r.valid() ? r.distance_m : std::numeric_limits<double>::infinity(), r.valid()};
     }
   }
+
+  const std::int64_t t_decoded = clock != nullptr ? clock() : 0;
+  if (clock != nullptr) timing_.decode = t_decoded - t_begin;
 
   // 3. Faults that stop whatever is running.
   std::uint32_t stop = driveFaults();
@@ -226,11 +235,13 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
         // 3-5x a normal cycle (bench_controller, first_us: ~0.25 ms against ~0.05 ms);
         // paying that here, in a cycle without motion, keeps the first Approach cycle
         // like every other. Deterministic: the same inputs give the same warm-up.
+        const std::int64_t w0 = clock != nullptr ? clock() : 0;
         bool started = ctl_->start(in_) == ControllerStatus::kOk;
         if (started) {
           ctl_->step(in_, warm_up_out_);
           started = ctl_->start(in_) == ControllerStatus::kOk;
         }
+        if (clock != nullptr) timing_.warm_up = clock() - w0;
         if (started) {
           enter(SupervisorState::kApproach);
         } else {
@@ -240,7 +251,13 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
       break;
     case SupervisorState::kApproach:
     case SupervisorState::kHold: {
+      const std::int64_t c0 = clock != nullptr ? clock() : 0;
       ctl_->step(in_, out_);
+      if (clock != nullptr) {
+        timing_.controller = clock() - c0;
+        timing_.step = out_.timing;
+        timing_.stepped = true;
+      }
       const FaultSet& f = out_.faults;
       const bool qp_failed = f.has(Fault::kQpInfeasible) || f.has(Fault::kQpNumerical) || f.has(Fault::kNonFiniteInput) ||
                              f.has(Fault::kNotStarted) || (f.has(Fault::kQpIterationLimit) && out_.fallback);
@@ -293,6 +310,8 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
     }
   }
 
+  const std::int64_t t_supervised = clock != nullptr ? clock() : 0;
+
   // 5. RPDO1 targets + SYNC on every bus with drives.
   for (std::size_t b = 0; b < buses_.size(); ++b) {
     hal::Cia402BusMaster& m = *masters_[b];
@@ -307,6 +326,12 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
   }
   state_cycles_[static_cast<std::size_t>(state_)] += 1;
   ++cycle_;
+  if (clock != nullptr) {
+    const std::int64_t t_end = clock();
+    timing_.encode = t_end - t_supervised;
+    timing_.supervisor = t_supervised - t_decoded - timing_.controller - timing_.warm_up;
+    timing_.total = t_end - t_begin;
+  }
 }
 
 template <class D>

@@ -44,6 +44,27 @@ struct FirmwareOptions {
   const std::atomic<bool>* stop_flag = nullptr;
   /// Print the cycle statistics to stderr between cycles when set (SIGUSR1); cleared after. May be null.
   std::atomic<bool>* report_flag = nullptr;
+  /// Optional monotonic clock (ns) for the per-component timing of every cycle
+  /// (Application::lastCycleTiming(); ramo bench). Also given to the controller as
+  /// ControllerConfig::clock_ns, so Outputs::timing is filled. Null (the default): no
+  /// timing and no clock reads (when the task's ControllerConfig::clock_ns is null too).
+  std::int64_t (*clock_ns)() = nullptr;
+};
+
+/// The time of one Application::cycle() by part, in ns (FirmwareOptions::clock_ns; all zero
+/// without a clock). decode + supervisor + controller + warm_up + encode = total, up to the
+/// few clock reads between them.
+struct CycleTiming {
+  std::int64_t decode = 0;      ///< advance and drain every bus, dispatch to the drives and the skin, drive updates, joint and skin states, perception read
+  std::int64_t supervisor = 0;  ///< fault checks, the state machine, rate limiter and safe stop (without the step)
+  std::int64_t controller = 0;  ///< Controller::step of this cycle (0 when none ran)
+  StepTiming step;              ///< Outputs::timing of that step (zero when none ran)
+  bool stepped = false;         ///< a controller step ran (Approach, Hold)
+  /// Ready -> Approach only: the discarded warm-up step and the two start() calls around it.
+  /// Kept out of `controller` and `step` (they describe the cycle's real step); in `total`.
+  std::int64_t warm_up = 0;
+  std::int64_t encode = 0;      ///< RPDO1 encode and send (+ SYNC) on every bus
+  std::int64_t total = 0;       ///< the whole cycle()
 };
 
 /// Called by the executor after every cycle (host-sim: the plant's step). Must not allocate.
@@ -101,6 +122,8 @@ class Application {
   /// drivers send the actual position.
   [[nodiscard]] bool commanding() const { return commanding_; }
   [[nodiscard]] const typename Ctl::Outputs& controllerOutputs() const { return out_; }
+  /// Per-part time of the last cycle() (all zero without FirmwareOptions::clock_ns).
+  [[nodiscard]] const CycleTiming& lastCycleTiming() const { return timing_; }
   [[nodiscard]] Ctl& controller() { return *ctl_; }
   [[nodiscard]] Perception& perception() { return *perception_; }
   [[nodiscard]] const config::Task<D>& task() const { return *task_; }
@@ -150,6 +173,9 @@ class Application {
   typename Ctl::Inputs in_;
   typename Ctl::Outputs out_;
   typename Ctl::Outputs warm_up_out_;  ///< the discarded warm-up step of Ready -> Approach
+
+  std::int64_t (*clock_ns_)() = nullptr;  ///< options_.clock_ns, else the controller config's
+  CycleTiming timing_;
 
   CycleStats stats_;
   bool scheduled_ = false;
