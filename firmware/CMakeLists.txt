@@ -1,10 +1,11 @@
 # ramo-firmware — supervisor, cycle executor, perception hand-off (issue 9).
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # recorded sessions are gzip files (session.hpp)
 file(GLOB RAMO_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(ramo_firmware ${RAMO_FIRMWARE_SOURCES})
 add_library(ramo::firmware ALIAS ramo_firmware)
 target_include_directories(ramo_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ramo_firmware PUBLIC ramo::core ramo::hal ramo::config Threads::Threads PRIVATE ramo::options)
+target_link_libraries(ramo_firmware PUBLIC ramo::core ramo::hal ramo::config Threads::Threads PRIVATE ZLIB::ZLIB ramo::options)
 
 add_executable(ramo-firmware ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(ramo-firmware PRIVATE ramo::firmware ramo::options)

@@ -14,12 +14,12 @@ host_pkgs=(
   liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev libnanoflann-dev
   can-utils python3 python3-can clang libclang-rt-14-dev
-  chromium
+  chromium zlib1g-dev valgrind
 )
 cross_pkgs=(
   g++-aarch64-linux-gnu qemu-user
   libc6-dev:arm64 libstdc++-12-dev:arm64 libccd-dev:arm64 libgtest-dev:arm64 libgmock-dev:arm64
-  liburdfdom-dev:arm64 libtinyxml2-dev:arm64 libconsole-bridge-dev:arm64 libyaml-cpp0.7:arm64
+  liburdfdom-dev:arm64 libtinyxml2-dev:arm64 libconsole-bridge-dev:arm64 libyaml-cpp0.7:arm64 zlib1g-dev:arm64
 )
 
 want=("${host_pkgs[@]}")

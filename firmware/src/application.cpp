@@ -241,6 +241,7 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
     case SupervisorState::kApproach:
     case SupervisorState::kHold: {
       ctl_->step(in_, out_);
+      ++controller_steps_;
       const FaultSet& f = out_.faults;
       const bool qp_failed = f.has(Fault::kQpInfeasible) || f.has(Fault::kQpNumerical) || f.has(Fault::kNonFiniteInput) ||
                              f.has(Fault::kNotStarted) || (f.has(Fault::kQpIterationLimit) && out_.fallback);

@@ -1,4 +1,4 @@
-// ramo sim SCENARIO.yaml [--out DIR] [--realtime] [--quiet]
+// ramo sim SCENARIO.yaml [--out DIR] [--realtime] [--quiet] [--record]
 #include <unistd.h>
 
 #include <iostream>
@@ -12,7 +12,7 @@ namespace {
 
 struct SimCliOptions {
   std::string scenario, out;
-  bool realtime = false, quiet = false;
+  bool realtime = false, quiet = false, record = false;
 };
 
 int runSim(const SimCliOptions& o) {
@@ -20,6 +20,7 @@ int runSim(const SimCliOptions& o) {
   sim::SimOptions so;
   so.out_dir = o.out.empty() ? sim::defaultOutDir(sc) : o.out;
   so.realtime = o.realtime;
+  so.record = o.record;
   so.progress = !o.quiet && isatty(STDERR_FILENO) != 0;
   const sim::SimResult r = sim::runScenario(sc, so);
   if (!o.quiet) {
@@ -36,7 +37,8 @@ int runSim(const SimCliOptions& o) {
               << "\n  " << r.cycles << " cycles, " << r.sim_time_s << " s simulated in " << r.wall_time_s << " s ("
               << r.real_time_factor << "x real time; CPU " << r.cpu_time_s << " s, "
               << (r.cpu_time_s > 0.0 ? r.sim_time_s / r.cpu_time_s : 0.0) << "x)\n";
-    std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json)\n";
+    std::cout << "output: " << so.out_dir << " (signals.csv, bus.log, metrics.json, report_data.json"
+              << (o.record ? "; session: session.yaml, bus.log.gz, perception.bin.gz, golden.txt.gz" : "") << ")\n";
     std::cout << "report: " << so.out_dir << "/report.html";
     if (!sim::reportTemplateAvailable()) {
       std::cout << " (data only: this build had no node/npm for the 3D view and plots, docs/report.md)";
@@ -58,6 +60,9 @@ void addSimCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--out", opts->out, "output directory (default out/<scenario name>)");
   cmd->add_flag("--realtime", opts->realtime, "pace the simulation to the wall clock");
   cmd->add_flag("--quiet", opts->quiet, "no progress bar and no summary");
+  cmd->add_flag("--record", opts->record,
+                "also write a replayable session (session.yaml, bus.log.gz, perception.bin.gz, golden.txt.gz; "
+                "docs/recording.md)");
   cmd->callback([&run, opts] { run = [opts] { return runSim(*opts); }; });
 }
 

@@ -7,3 +7,11 @@ if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
   target_include_directories(ramo_record_firmware_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(ramo_record_firmware_session PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The generator of the committed sessions under tests/data/replay (issue 11; a tool, run on
+# purpose: record_replay_sessions.cpp says when).
+if(TARGET ramo_sim AND NOT CMAKE_CROSSCOMPILING)
+  add_executable(ramo_record_replay_sessions ${CMAKE_CURRENT_LIST_DIR}/record_replay_sessions.cpp)
+  target_link_libraries(ramo_record_replay_sessions PRIVATE ramo::sim ramo::options)
+  target_compile_definitions(ramo_record_replay_sessions PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

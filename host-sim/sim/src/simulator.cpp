@@ -18,6 +18,7 @@
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
+#include "ramo/firmware/session.hpp"
 #include "ramo/sim/report.hpp"
 #include "ramo/firmware/sim_plant.hpp"
 #include "ramo/firmware/supervisor.hpp"
@@ -304,6 +305,30 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       b = recorders.back().get();
     }
   }
+  // Recording (SimOptions::record): the frames the firmware sends, cycle by cycle (the
+  // golden command stream), captured outermost, and every perception update.
+  std::vector<std::unique_ptr<firmware::CaptureBus>> captures;
+  std::vector<firmware::CaptureBus*> capture_ptrs;
+  std::vector<std::string> interfaces;
+  std::unique_ptr<firmware::PerceptionLogWriter> perception_log;
+  firmware::CommandStream commands;
+  if (opt.record) {
+    if (!files) throw config::ConfigError(sc.file, 0, "recording needs an output directory");
+    for (const FaultEvent& f : sc.faults) {
+      if (f.kind == FaultKind::kBusOff) {
+        throw config::ConfigError(sc.file, f.line, "fault bus_off: injected into the bus state, not as frames on the bus, "
+                                                   "so a recording would not replay it; record a scenario without it");
+      }
+    }
+    for (std::size_t b = 0; b < buses.size(); ++b) {
+      captures.push_back(std::make_unique<firmware::CaptureBus>(*buses[b]));
+      capture_ptrs.push_back(captures.back().get());
+      buses[b] = captures.back().get();
+      interfaces.push_back(bus.buses[b].interface);
+    }
+    perception_log = std::make_unique<firmware::PerceptionLogWriter>(dir + "perception.bin.gz");
+    commands.reserve(static_cast<std::size_t>(std::llround(sc.duration_s / bus.cycle_period_s)) * 200);
+  }
   firmware::FirmwareOptions fo;
   fo.perception_max_age_s = sc.perception_max_age_s;
   fo.watchdog_s = 0.0;  // simulated clock: no wake-up lateness
@@ -347,6 +372,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     if (area * density > sc.cloud.max_points) density = sc.cloud.max_points / area * 0.98;
     for (const PlacedSolid& p : seen) sampleSurface(p, density, sc.cloud.noise_m, cloud_rng, pts);
     if (static_cast<int>(pts.size()) > sc.cloud.max_points) pts.resize(static_cast<std::size_t>(sc.cloud.max_points));
+    // float32 coordinates, as the perception feed (UDP) and the session recording carry them.
+    firmware::roundToFloat(pts.data(), pts.size());
   };
 
   // ---- outputs ------------------------------------------------------------------------
@@ -452,6 +479,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
         p.R = so3::exp(sc.object_sensor.orientation_noise_rad * Vec3(rx, ry, rz)) * p.R;
       }
       app.perception().publishObject(p, now_ns);
+      if (perception_log) perception_log->object(static_cast<std::uint64_t>(k), now_ns, p);
     }
     if (k % cloud_every == 0) {
       cloud_pending = next_cloud.get();
@@ -466,6 +494,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     if (pending_due >= 0 && k >= pending_due) {
       cloud.swap(cloud_pending);
       static_cast<void>(app.perception().publishCloud(cloud.data(), static_cast<int>(cloud.size()), now_ns));
+      if (perception_log) static_cast<void>(perception_log->cloud(static_cast<std::uint64_t>(k), now_ns, cloud.data(), static_cast<int>(cloud.size())));
       pending_due = -1;
       ++cloud_frames;
       if (first_cloud.empty()) first_cloud = cloud;
@@ -473,6 +502,10 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
 
     // One firmware cycle, then the plant (drives) reacts.
     app.runCycle(clock, &plant);
+    if (opt.record) {
+      commands.addCycle(static_cast<std::uint64_t>(k), firmware::toString(app.state()), firmware::commandHash(app), capture_ptrs,
+                        interfaces);
+    }
 
     // The robot as the drives moved it.
     for (int j = 0; j < kJ; ++j) q_plant[j] = plant.positionRad(names[static_cast<std::size_t>(j)]);
@@ -659,7 +692,45 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   res.cpu_time_s = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
   res.main_thread_cpu_s = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - main0;
   if (files) csv.flush();
-  if (log) log->flush();
+  if (log && !log->flush()) throw config::ConfigError(dir + "bus.log", 0, "write error");
+  if (opt.record) {
+    const auto recorded = static_cast<std::uint64_t>(std::min(k + 1, max_cycles));
+    perception_log->close();
+    if (log->linesDropped() != 0u) throw config::ConfigError(dir + "bus.log", 0, "bus log lines were dropped; the recording is incomplete");
+    // The session's bus log holds what entered the cycle: the received lines (" R"). What the
+    // firmware sent is the golden stream.
+    {
+      const std::string all = firmware::readFileMaybeGzip(dir + "bus.log");
+      std::string rx;
+      rx.reserve(all.size() / 2);
+      std::size_t pos = 0;
+      while (pos < all.size()) {
+        std::size_t e = all.find('\n', pos);
+        if (e == std::string::npos) e = all.size();
+        const std::string_view line(all.data() + pos, e - pos);
+        // The first line stays whatever its direction: it is the replay's time base.
+        if (pos == 0 || !(line.size() >= 2 && line.substr(line.size() - 2) == " T")) {
+          rx.append(line);
+          rx += '\n';
+        }
+        pos = e + 1;
+      }
+      firmware::writeGzipFile(dir + "bus.log.gz", rx);
+    }
+    firmware::writeGzipFile(dir + "golden.txt.gz", commands.text());
+    firmware::SessionManifest m;
+    m.name = sc.name;
+    m.recorded_by = "ramo sim";
+    m.task_file = sc.task_file;
+    m.bus_file = sc.bus_file;
+    m.cycles = recorded;
+    m.period_s = dt;
+    m.perception_max_age_s = fo.perception_max_age_s;
+    m.hold_timeout_s = fo.hold_timeout_s;
+    m.watchdog_s = fo.watchdog_s;
+    m.golden = "golden.txt.gz";
+    firmware::writeSessionManifest(opt.out_dir, m);
+  }
 
   // ---- metrics ------------------------------------------------------------------------
   const auto cycles_run = static_cast<std::uint64_t>(std::min(k + 1, max_cycles));

@@ -109,6 +109,9 @@ class Application {
   /// The driver of URDF joint j.
   [[nodiscard]] const hal::Cia402Drive& drive(int j) const;
   [[nodiscard]] std::size_t busCount() const { return buses_.size(); }
+  /// Controller steps so far (cycles in Approach or Hold that ran Controller::step; the
+  /// discarded warm-up step is not counted). controllerOutputs() is the last step's.
+  [[nodiscard]] std::uint64_t controllerSteps() const { return controller_steps_; }
   /// Cycles spent in each state so far.
   [[nodiscard]] std::uint64_t cyclesIn(SupervisorState s) const { return state_cycles_[static_cast<std::size_t>(s)]; }
 
@@ -135,6 +138,7 @@ class Application {
 
   double dt_ = 0.001;
   std::uint64_t cycle_ = 0;
+  std::uint64_t controller_steps_ = 0;
   SupervisorState state_ = SupervisorState::kBoot;
   std::array<std::uint64_t, 10> state_cycles_{};
   std::uint64_t state_since_ = 0;

@@ -42,8 +42,9 @@ namespace ramo::firmware {
 /// Reads a whole file, gunzipping it when it is gzip (plain files are read as they are).
 /// Throws config::ConfigError(path, 0, ...) when it cannot be read or is corrupt.
 [[nodiscard]] std::string readFileMaybeGzip(const std::string& path);
-/// Writes `data` gzip-compressed (level 9) to `path`. Throws config::ConfigError on failure.
-void writeGzipFile(const std::string& path, std::string_view data);
+/// Writes `data` gzip-compressed (`level` 1 fastest .. 9 smallest) to `path`. Throws
+/// config::ConfigError on failure.
+void writeGzipFile(const std::string& path, std::string_view data, int level = 6);
 
 // ---- the manifest --------------------------------------------------------------------------
 
@@ -162,8 +163,9 @@ class CommandStream {
 
 struct StreamTolerance {
   bool exact = true;           ///< compare lines byte for byte (hashes included)
-  std::int32_t rpdo_counts = 0;  ///< !exact: RPDO1 (0x201..0x27F, 6 bytes) target may differ by this many counts
-  std::uint64_t state_shift_cycles = 0;  ///< !exact: a state change may come this many cycles early or late
+  /// !exact: the hash is not compared, the states and every frame must agree, except that
+  /// an RPDO1 (0x201..0x27F, 6 bytes) target may differ by this many counts.
+  std::int32_t rpdo_counts = 0;
 };
 
 struct StreamComparison {
@@ -216,6 +218,10 @@ class SessionReplay {
   /// Malformed lines in the bus log (each replay bus parses the whole log).
   [[nodiscard]] std::size_t malformedBusLines() const;
   [[nodiscard]] std::size_t perceptionRecords() const { return perception_.size(); }
+  /// QP work over the cycles run (deterministic counters for regression baselines).
+  [[nodiscard]] std::uint64_t qpIterationsTotal() const { return qp_iterations_total_; }
+  [[nodiscard]] int qpIterationsMax() const { return qp_iterations_max_; }
+  [[nodiscard]] std::uint64_t controllerSteps() const { return app_->controllerSteps(); }
   /// The index of the next perception record (those before it are published).
   [[nodiscard]] std::size_t perceptionPublished() const { return next_record_; }
 
@@ -234,6 +240,8 @@ class SessionReplay {
   CommandStream stream_;
   bool capture_on_ = true;
   std::uint64_t cycle_ = 0, max_cycles_ = 0;
+  std::uint64_t qp_iterations_total_ = 0;
+  int qp_iterations_max_ = 0;
 };
 
 extern template class SessionReplay<SuctionDims>;

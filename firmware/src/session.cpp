@@ -1,0 +1,544 @@
+#include "ramo/firmware/session.hpp"
+
+#include <zlib.h>
+
+#include <bit>
+#include <charconv>
+#include <cinttypes>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "ramo/config/error.hpp"
+#include "ramo/config/yaml_reader.hpp"
+#include "ramo/firmware/replay.hpp"
+
+namespace ramo::firmware {
+
+static_assert(std::endian::native == std::endian::little, "the perception log is little endian");
+
+namespace fs = std::filesystem;
+
+// ---- compressed files ----------------------------------------------------------------------
+
+std::string readFileMaybeGzip(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw config::ConfigError(path, 0, "cannot read the file (missing or not a file)");
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) throw config::ConfigError(path, 0, "cannot open the file");
+  std::string out;
+  std::array<char, 1 << 16> chunk{};
+  for (;;) {
+    const int n = gzread(f, chunk.data(), static_cast<unsigned>(chunk.size()));
+    if (n < 0) {
+      int err = 0;
+      const std::string what = gzerror(f, &err);
+      gzclose(f);
+      throw config::ConfigError(path, 0, "corrupt or truncated gzip data (" + what + ")");
+    }
+    if (n == 0) break;
+    out.append(chunk.data(), static_cast<std::size_t>(n));
+  }
+  // A truncated gzip stream reads as a short file without an error from gzread on some
+  // zlib versions; gzclose reports it.
+  if (gzclose(f) != Z_OK) throw config::ConfigError(path, 0, "corrupt or truncated gzip data");
+  return out;
+}
+
+void writeGzipFile(const std::string& path, std::string_view data, int level) {
+  const std::string mode = "wb" + std::to_string(std::clamp(level, 1, 9));
+  gzFile f = gzopen(path.c_str(), mode.c_str());
+  if (f == nullptr) throw config::ConfigError(path, 0, "cannot create the file");
+  std::size_t off = 0;
+  while (off < data.size()) {
+    const auto n = static_cast<unsigned>(std::min<std::size_t>(data.size() - off, std::size_t{1} << 24));
+    if (gzwrite(f, data.data() + off, n) != static_cast<int>(n)) {
+      gzclose(f);
+      throw config::ConfigError(path, 0, "write error");
+    }
+    off += n;
+  }
+  if (gzclose(f) != Z_OK) throw config::ConfigError(path, 0, "write error on close");
+}
+
+// ---- the manifest --------------------------------------------------------------------------
+
+namespace {
+
+std::string relativeTo(const std::string& dir, const std::string& path) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(fs::absolute(path), fs::absolute(dir), ec);
+  return ec || rel.empty() ? fs::absolute(path).string() : rel.generic_string();
+}
+
+std::string resolve(const std::string& dir, const std::string& path) {
+  const fs::path p(path);
+  return p.is_absolute() ? p.lexically_normal().string() : (fs::path(dir) / p).lexically_normal().string();
+}
+
+}  // namespace
+
+SessionManifest loadSessionManifest(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "session.yaml").string();
+  if (!fs::is_directory(dir)) throw config::ConfigError(dir, 0, "not a session directory");
+  if (!fs::is_regular_file(file)) throw config::ConfigError(file, 0, "missing: a session directory holds session.yaml");
+  const YAML::Node root = config::loadYamlFile(file);
+  const config::YamlReader r(file);
+  if (!root.IsMap()) r.fail(root, "expected a map of session keys");
+  r.allowKeys(root,
+              {"format", "name", "recorded_by", "task", "bus", "cycles", "period", "perception_max_age", "hold_timeout",
+               "watchdog", "bus_log", "perception", "golden"},
+              "session");
+  SessionManifest m;
+  m.dir = dir;
+  const YAML::Node fmt = r.required(root, "format", "session");
+  const std::string format = r.text(fmt, "format");
+  if (format != "ramo-session " + std::to_string(SessionManifest::kVersion)) {
+    r.fail(fmt, "format: expected 'ramo-session " + std::to_string(SessionManifest::kVersion) + "', got '" + format + "'");
+  }
+  m.name = r.text(r.required(root, "name", "session"), "name");
+  if (root["recorded_by"]) m.recorded_by = r.text(root["recorded_by"], "recorded_by");
+  const auto file_key = [&](const char* key, bool required, std::string& out) {
+    const YAML::Node n = root[key];
+    if (!n) {
+      if (required) r.fail(root, std::string("missing key '") + key + "'");
+      return;
+    }
+    out = resolve(dir, r.text(n, key));
+    if (!fs::is_regular_file(out)) r.fail(n, std::string(key) + ": no such file: " + out);
+  };
+  file_key("task", true, m.task_file);
+  file_key("bus", true, m.bus_file);
+  m.bus_log = root["bus_log"] ? r.text(root["bus_log"], "bus_log") : m.bus_log;
+  m.perception = root["perception"] ? r.text(root["perception"], "perception") : m.perception;
+  for (const auto& [key, name] : {std::pair{"bus_log", &m.bus_log}, std::pair{"perception", &m.perception}}) {
+    if (!fs::is_regular_file(resolve(dir, *name))) {
+      r.fail(root[key] ? root[key] : root, std::string(key) + ": no such file: " + resolve(dir, *name));
+    }
+  }
+  if (root["golden"]) {
+    m.golden = r.text(root["golden"], "golden");
+    // A missing golden file is not an error here: `--update-golden` creates it.
+  }
+  const YAML::Node cyc = r.required(root, "cycles", "session");
+  const int cycles = r.integer(cyc, "cycles");
+  if (cycles < 1) r.fail(cyc, "cycles: expected a positive count");
+  m.cycles = static_cast<std::uint64_t>(cycles);
+  m.period_s = r.positive(r.required(root, "period", "session"), "period");
+  if (root["perception_max_age"]) m.perception_max_age_s = r.nonNegative(root["perception_max_age"], "perception_max_age");
+  if (root["hold_timeout"]) m.hold_timeout_s = r.nonNegative(root["hold_timeout"], "hold_timeout");
+  if (root["watchdog"]) m.watchdog_s = r.nonNegative(root["watchdog"], "watchdog");
+  return m;
+}
+
+void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
+  const std::string file = (fs::path(dir) / "session.yaml").string();
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw config::ConfigError(file, 0, "cannot create the file");
+  char num[64];
+  const auto g = [&num](double v) {
+    const auto r = std::to_chars(num, num + sizeof num, v);
+    return std::string(num, r.ptr);
+  };
+  out << "# A recorded ramo session (docs/recording.md). Replay: ramo session replay <this directory>\n"
+      << "format: ramo-session " << SessionManifest::kVersion << "\n"
+      << "name: " << m.name << "\n"
+      << "recorded_by: " << m.recorded_by << "\n"
+      << "task: " << relativeTo(dir, m.task_file) << "\n"
+      << "bus: " << relativeTo(dir, m.bus_file) << "\n"
+      << "cycles: " << m.cycles << "\n"
+      << "period: " << g(m.period_s) << "\n"
+      << "perception_max_age: " << g(m.perception_max_age_s) << "\n"
+      << "hold_timeout: " << g(m.hold_timeout_s) << "\n"
+      << "watchdog: " << g(m.watchdog_s) << "\n"
+      << "bus_log: " << m.bus_log << "\n"
+      << "perception: " << m.perception << "\n";
+  if (!m.golden.empty()) out << "golden: " << m.golden << "\n";
+  out.close();
+  if (!out) throw config::ConfigError(file, 0, "write error");
+}
+
+// ---- perception log -------------------------------------------------------------------------
+
+namespace {
+
+constexpr char kPercMagic[8] = {'R', 'A', 'M', 'O', 'P', 'E', 'R', 'C'};
+constexpr std::uint32_t kPercVersion = 1;
+constexpr std::size_t kRecordHeader = 4 + 4 + 8 + 8;
+constexpr std::uint32_t kMaxCloudPoints = 10'000'000;
+
+template <class T>
+void put(std::string& b, T v) {
+  char raw[sizeof(T)];
+  std::memcpy(raw, &v, sizeof(T));
+  b.append(raw, sizeof(T));
+}
+template <class T>
+T get(const std::string& b, std::size_t& off) {
+  T v;
+  std::memcpy(&v, b.data() + off, sizeof(T));
+  off += sizeof(T);
+  return v;
+}
+
+}  // namespace
+
+void roundToFloat(Vec3* points, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) points[i][a] = static_cast<double>(static_cast<float>(points[i][a]));
+  }
+}
+
+PerceptionLogWriter::PerceptionLogWriter(std::string path) : path_(std::move(path)) {
+  buf_.append(kPercMagic, sizeof kPercMagic);
+  put<std::uint32_t>(buf_, kPercVersion);
+  put<std::uint32_t>(buf_, 0u);
+}
+
+PerceptionLogWriter::~PerceptionLogWriter() {
+  try {
+    close();
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "ramo: %s\n", e.what());
+  }
+}
+
+void PerceptionLogWriter::object(std::uint64_t cycle, std::int64_t stamp_ns, const Pose& pose) {
+  put<std::uint32_t>(buf_, static_cast<std::uint32_t>(PerceptionRecord::Kind::kObject));
+  put<std::uint32_t>(buf_, 0u);
+  put<std::uint64_t>(buf_, cycle);
+  put<std::int64_t>(buf_, stamp_ns);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) put<double>(buf_, pose.R(r, c));
+  }
+  for (int a = 0; a < 3; ++a) put<double>(buf_, pose.p[a]);
+  ++records_;
+}
+
+bool PerceptionLogWriter::cloud(std::uint64_t cycle, std::int64_t stamp_ns, const Vec3* points, int n) {
+  if (n < 0 || static_cast<std::uint32_t>(n) > kMaxCloudPoints) return false;
+  for (int i = 0; i < n; ++i) {
+    if (!points[i].allFinite()) return false;
+  }
+  put<std::uint32_t>(buf_, static_cast<std::uint32_t>(PerceptionRecord::Kind::kCloud));
+  put<std::uint32_t>(buf_, static_cast<std::uint32_t>(n));
+  put<std::uint64_t>(buf_, cycle);
+  put<std::int64_t>(buf_, stamp_ns);
+  buf_.reserve(buf_.size() + 12 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) put<float>(buf_, static_cast<float>(points[i][a]));
+  }
+  ++records_;
+  return true;
+}
+
+void PerceptionLogWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  writeGzipFile(path_, buf_, 6);
+  std::string().swap(buf_);
+}
+
+std::vector<PerceptionRecord> readPerceptionLog(const std::string& path) {
+  const std::string b = readFileMaybeGzip(path);
+  if (b.size() < 16 || std::memcmp(b.data(), kPercMagic, sizeof kPercMagic) != 0) {
+    throw config::ConfigError(path, 0, "not a ramo perception log (expected the header 'RAMOPERC')");
+  }
+  std::size_t off = 8;
+  const auto version = get<std::uint32_t>(b, off);
+  if (version != kPercVersion) {
+    throw config::ConfigError(path, 0, "perception log version " + std::to_string(version) + ", expected " +
+                                           std::to_string(kPercVersion));
+  }
+  off += 4;
+  std::vector<PerceptionRecord> out;
+  std::uint64_t last_cycle = 0;
+  while (off < b.size()) {
+    const int rec = static_cast<int>(out.size()) + 1;
+    const auto fail = [&](const std::string& what) {
+      throw config::ConfigError(path, rec, "record " + std::to_string(rec) + " (byte " + std::to_string(off) + "): " + what);
+    };
+    if (b.size() - off < kRecordHeader) fail("truncated record header");
+    PerceptionRecord r;
+    const auto kind = get<std::uint32_t>(b, off);
+    const auto count = get<std::uint32_t>(b, off);
+    r.cycle = get<std::uint64_t>(b, off);
+    r.stamp_ns = get<std::int64_t>(b, off);
+    if (r.cycle < last_cycle) fail("cycle " + std::to_string(r.cycle) + " before the previous record's " + std::to_string(last_cycle));
+    last_cycle = r.cycle;
+    if (kind == static_cast<std::uint32_t>(PerceptionRecord::Kind::kObject)) {
+      r.kind = PerceptionRecord::Kind::kObject;
+      if (count != 0u) fail("an object record with a point count");
+      if (b.size() - off < 12 * sizeof(double)) fail("truncated object pose");
+      for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 3; ++c) r.pose.R(i, c) = get<double>(b, off);
+      }
+      for (int a = 0; a < 3; ++a) r.pose.p[a] = get<double>(b, off);
+      if (!r.pose.R.allFinite() || !r.pose.p.allFinite()) fail("object pose not finite");
+    } else if (kind == static_cast<std::uint32_t>(PerceptionRecord::Kind::kCloud)) {
+      r.kind = PerceptionRecord::Kind::kCloud;
+      if (count > kMaxCloudPoints) fail("cloud of " + std::to_string(count) + " points (at most 10 000 000)");
+      if ((b.size() - off) / 12 < count) fail("truncated cloud (" + std::to_string(count) + " points announced)");
+      r.points.resize(count);
+      for (std::uint32_t i = 0; i < count; ++i) {
+        for (int a = 0; a < 3; ++a) r.points[i][a] = static_cast<double>(get<float>(b, off));
+        if (!r.points[i].allFinite()) fail("point " + std::to_string(i) + " not finite");
+      }
+    } else {
+      fail("unknown record kind " + std::to_string(kind) + " (expected 1 object, 2 cloud)");
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- command streams ------------------------------------------------------------------------
+
+hal::SendResult CaptureBus::send(const hal::CanFrame& frame) {
+  const hal::SendResult r = inner_.send(frame);
+  if (n_ < kCapacity) {
+    frames_[n_++] = frame;
+  } else {
+    ++overflow_;
+  }
+  return r;
+}
+
+namespace {
+
+void fnv(std::uint64_t& h, double v) {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  for (int i = 0; i < 8; ++i) {
+    h ^= (bits >> (8 * i)) & 0xFFu;
+    h *= 0x100000001B3ull;
+  }
+}
+
+void appendFrame(std::string& s, const std::string& iface, const hal::CanFrame& f) {
+  char b[64];
+  int n = std::snprintf(b, sizeof b, f.extended() ? " %s:%08" PRIX32 "#" : " %s:%03" PRIX32 "#", iface.c_str(), f.id);
+  s.append(b, static_cast<std::size_t>(n));
+  if (f.remote()) {
+    s += 'R';
+    return;
+  }
+  for (std::size_t i = 0; i < f.len; ++i) {
+    n = std::snprintf(b, sizeof b, "%02X", f.data[i]);
+    s.append(b, static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace
+
+template <class D>
+std::uint64_t commandHash(const Application<D>& app) {
+  std::uint64_t h = 0xCBF29CE484222325ull;
+  for (int j = 0; j < D::kJoints; ++j) {
+    fnv(h, app.targets()[j]);
+    fnv(h, app.targetVelocity()[j]);
+    fnv(h, app.controllerOutputs().qd_cmd[j]);
+  }
+  return h;
+}
+
+void CommandStream::addCycle(std::uint64_t cycle, const char* state, std::uint64_t hash, const std::vector<CaptureBus*>& buses,
+                             const std::vector<std::string>& interfaces) {
+  char b[96];
+  const int n = std::snprintf(b, sizeof b, "%" PRIu64 " %s %016" PRIx64, cycle, state, hash);
+  text_.append(b, static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < buses.size(); ++i) {
+    for (std::size_t k = 0; k < buses[i]->size(); ++k) appendFrame(text_, interfaces[i], buses[i]->frame(k));
+    buses[i]->clear();
+  }
+  text_ += '\n';
+  ++cycles_;
+}
+
+namespace {
+
+std::vector<std::string_view> splitLines(std::string_view t) {
+  std::vector<std::string_view> out;
+  while (!t.empty()) {
+    const std::size_t e = t.find('\n');
+    out.push_back(t.substr(0, e));
+    if (e == std::string_view::npos) break;
+    t.remove_prefix(e + 1);
+  }
+  return out;
+}
+
+std::vector<std::string_view> splitWords(std::string_view t) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < t.size()) {
+    while (i < t.size() && t[i] == ' ') ++i;
+    const std::size_t s = i;
+    while (i < t.size() && t[i] != ' ') ++i;
+    if (i > s) out.push_back(t.substr(s, i - s));
+  }
+  return out;
+}
+
+bool hexValue(std::string_view s, std::uint64_t& v) {
+  v = 0;
+  if (s.empty() || s.size() > 16) return false;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v, 16);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+/// Frame "iface:ID#DATA": RPDO1 target difference in counts, or -1 when the frames differ
+/// otherwise.
+std::int64_t frameDifference(std::string_view a, std::string_view b) {
+  if (a == b) return 0;
+  const std::size_t ha = a.find('#'), hb = b.find('#');
+  if (ha == std::string_view::npos || hb == std::string_view::npos || a.substr(0, ha) != b.substr(0, hb)) return -1;
+  const std::size_t colon = a.rfind(':', ha);
+  std::uint64_t id = 0;
+  if (colon == std::string_view::npos || !hexValue(a.substr(colon + 1, ha - colon - 1), id)) return -1;
+  const std::string_view da = a.substr(ha + 1), db = b.substr(hb + 1);
+  if (id < 0x201 || id > 0x27F || da.size() != 12 || db.size() != 12 || da.substr(0, 4) != db.substr(0, 4)) return -1;
+  const auto target = [](std::string_view d, std::int32_t& out) {
+    std::uint64_t v = 0;
+    if (!hexValue(d.substr(4), v)) return false;
+    // bytes 2..5, little endian
+    const auto u = static_cast<std::uint32_t>(((v >> 24) & 0xFFu) | ((v >> 8) & 0xFF00u) | ((v << 8) & 0xFF0000u) |
+                                              ((v << 24) & 0xFF000000u));
+    out = static_cast<std::int32_t>(u);
+    return true;
+  };
+  std::int32_t ta = 0, tb = 0;
+  if (!target(da, ta) || !target(db, tb)) return -1;
+  return std::llabs(static_cast<long long>(ta) - static_cast<long long>(tb));
+}
+
+}  // namespace
+
+StreamComparison compareCommandStreams(std::string_view golden, std::string_view actual, const StreamTolerance& tol) {
+  StreamComparison c;
+  const std::vector<std::string_view> g = splitLines(golden), a = splitLines(actual);
+  const std::size_t n = std::min(g.size(), a.size());
+  const auto note = [&c](std::uint64_t cycle, const std::string& what) {
+    if (c.differing_lines++ == 0) {
+      c.first_difference_cycle = cycle;
+      c.what = what;
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    ++c.cycles_compared;
+    if (g[i] == a[i]) continue;
+    const std::string both = "golden: " + std::string(g[i].substr(0, 300)) + "\nactual: " + std::string(a[i].substr(0, 300));
+    if (tol.exact) {
+      note(i, both);
+      continue;
+    }
+    const std::vector<std::string_view> wg = splitWords(g[i]), wa = splitWords(a[i]);
+    bool same = wg.size() == wa.size() && wg.size() >= 3 && wg[0] == wa[0] && wg[1] == wa[1];
+    for (std::size_t k = 3; same && k < wg.size(); ++k) {
+      const std::int64_t d = frameDifference(wg[k], wa[k]);
+      if (d < 0 || d > tol.rpdo_counts) {
+        same = false;
+      }
+      if (d > 0) c.max_rpdo_difference = std::max(c.max_rpdo_difference, static_cast<std::int32_t>(std::min<std::int64_t>(d, INT32_MAX)));
+    }
+    if (!same) note(i, both);
+  }
+  if (g.size() != a.size()) {
+    note(n, "golden has " + std::to_string(g.size()) + " cycles, actual " + std::to_string(a.size()));
+  }
+  c.equal = c.differing_lines == 0;
+  return c;
+}
+
+// ---- replay ---------------------------------------------------------------------------------
+
+std::size_t sessionToolDofs(const SessionManifest& m) {
+  return config::loadTaskDescription(m.task_file).manifold.tool.size();
+}
+
+template <class D>
+SessionReplay<D>::SessionReplay(const SessionManifest& manifest, const SessionReplayOptions& options)
+    : manifest_(manifest), capture_on_(options.capture) {
+  auto task = config::loadTask<D>(manifest_.task_file);
+  task->config.clock_ns = options.clock_ns;
+  bus_ = config::loadAndCheckBusConfig(manifest_.bus_file);
+  if (std::abs(bus_.cycle_period_s - manifest_.period_s) > 1e-12) {
+    throw config::ConfigError(manifest_.dir + "/session.yaml", 0,
+                              "period " + std::to_string(manifest_.period_s) + " s differs from the bus file's " +
+                                  std::to_string(bus_.cycle_period_s) + " s");
+  }
+  const std::string log_path = resolve(manifest_.dir, manifest_.bus_log);
+  log_text_ = readFileMaybeGzip(log_path);
+  std::vector<hal::CanBus*> buses;
+  for (const config::BusEntry& e : bus_.buses) {
+    replay_.push_back(std::make_unique<hal::CandumpReplayBus>(log_text_, replayOptions(e.interface)));
+    if (!replay_.back()->issues().empty()) {
+      const hal::CandumpIssue& is = replay_.back()->issues().front();
+      throw config::ConfigError(log_path, static_cast<int>(is.line), std::string("malformed candump line: ") + hal::toString(is.result));
+    }
+    interfaces_.push_back(e.interface);
+    if (capture_on_) {
+      capture_.push_back(std::make_unique<CaptureBus>(*replay_.back()));
+      capture_ptrs_.push_back(capture_.back().get());
+      buses.push_back(capture_.back().get());
+    } else {
+      buses.push_back(replay_.back().get());
+    }
+  }
+  perception_ = readPerceptionLog(resolve(manifest_.dir, manifest_.perception));
+  FirmwareOptions fo;
+  fo.perception_max_age_s = manifest_.perception_max_age_s;
+  fo.hold_timeout_s = manifest_.hold_timeout_s;
+  fo.watchdog_s = manifest_.watchdog_s;
+  app_ = std::make_unique<App>(std::move(task), bus_, buses, fo);
+  max_cycles_ = options.max_cycles == 0 ? manifest_.cycles : std::min(options.max_cycles, manifest_.cycles);
+  if (capture_on_) stream_.reserve(static_cast<std::size_t>(max_cycles_) * 200);
+}
+
+template <class D>
+SessionReplay<D>::~SessionReplay() = default;
+
+template <class D>
+void SessionReplay<D>::prepare() {
+  while (next_record_ < perception_.size() && perception_[next_record_].cycle <= cycle_) {
+    const PerceptionRecord& r = perception_[next_record_++];
+    if (r.kind == PerceptionRecord::Kind::kObject) {
+      app_->perception().publishObject(r.pose, r.stamp_ns);
+    } else {
+      static_cast<void>(app_->perception().publishCloud(r.points.data(), static_cast<int>(r.points.size()), r.stamp_ns));
+    }
+  }
+}
+
+template <class D>
+void SessionReplay<D>::cycle() {
+  const std::uint64_t steps = app_->controllerSteps();
+  app_->runCycle(clock_);
+  if (app_->controllerSteps() != steps) {
+    const int it = app_->controllerOutputs().qp_iterations;
+    qp_iterations_total_ += static_cast<std::uint64_t>(it);
+    qp_iterations_max_ = std::max(qp_iterations_max_, it);
+  }
+  if (capture_on_) stream_.addCycle(cycle_, toString(app_->state()), commandHash(*app_), capture_ptrs_, interfaces_);
+  ++cycle_;
+}
+
+template <class D>
+std::uint64_t SessionReplay<D>::run() {
+  while (more()) {
+    prepare();
+    cycle();
+  }
+  return cycle_;
+}
+
+template <class D>
+std::size_t SessionReplay<D>::malformedBusLines() const {
+  return replay_.empty() ? 0 : replay_.front()->malformedLines();
+}
+
+template class SessionReplay<SuctionDims>;
+template class SessionReplay<GripperDims>;
+template std::uint64_t commandHash<SuctionDims>(const Application<SuctionDims>&);
+template std::uint64_t commandHash<GripperDims>(const Application<GripperDims>&);
+
+}  // namespace ramo::firmware

@@ -1,0 +1,54 @@
+// Records the committed replay sessions of tests/data/replay (issue 11): scenarios A, B and
+// the drive-fault scenario E of config/scenarios, run by the host simulator with
+// SimOptions::record, each with its golden command stream (the live run's own commands).
+// A tool, not a test: run it after a change that alters the controller's output or the bus
+// traffic on purpose, look at what changed (`ramo session replay` says where), and commit:
+//   build/release/tests/replay/ramo_record_replay_sessions [OUT_ROOT, default tests/data/replay]
+// To keep the files small the depth camera of the recorded runs delivers 2 frames per second
+// instead of the scenarios' 30 (everything else is the scenario as it is; the cloud frames
+// dominate the size: 30 Hz makes B's perception log 12.5 MB). Deterministic: the same build
+// gives the same files.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "ramo/config/error.hpp"
+#include "ramo/sim/scenario.hpp"
+#include "ramo/sim/simulator.hpp"
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  if (argc > 2) {
+    std::fprintf(stderr, "usage: ramo_record_replay_sessions [OUT_ROOT]\n");
+    return 2;
+  }
+  const std::string src = RAMO_SOURCE_DIR;
+  const std::string root = argc == 2 ? argv[1] : src + "/tests/data/replay";
+  constexpr double kCloudRateHz = 2.0;
+  const char* scenarios[] = {"A_gripper_cylinder_obstacle", "B_suction_bin", "E_drive_fault"};
+  int rc = 0;
+  for (const char* name : scenarios) {
+    try {
+      ramo::sim::Scenario sc = ramo::sim::loadScenario(src + "/config/scenarios/" + name + ".yaml");
+      sc.cloud.rate_hz = kCloudRateHz;
+      const std::string dir = root + "/" + name;
+      fs::remove_all(dir);
+      ramo::sim::SimOptions o;
+      o.out_dir = dir;
+      o.record = true;
+      const ramo::sim::SimResult r = ramo::sim::runScenario(sc, o);
+      // Keep the session, drop the simulator's other outputs.
+      for (const char* f : {"bus.log", "signals.csv", "metrics.json", "report_data.json", "report.html"}) fs::remove(fs::path(dir) / f);
+      std::uintmax_t bytes = 0;
+      for (const auto& e : fs::directory_iterator(dir)) bytes += e.file_size();
+      std::printf("%s: %llu cycles, %s, expected outcome %s, %.0f kB\n", dir.c_str(), static_cast<unsigned long long>(r.cycles),
+                  r.final_state.c_str(), r.expected_met ? "met" : "NOT met", static_cast<double>(bytes) / 1024.0);
+      if (!r.expected_met) rc = 1;
+    } catch (const ramo::config::ConfigError& e) {
+      std::fprintf(stderr, "ramo_record_replay_sessions: %s\n", e.what());
+      return 2;
+    }
+  }
+  return rc;
+}
