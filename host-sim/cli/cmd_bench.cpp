@@ -1,5 +1,6 @@
 // ramo bench [SESSION_DIR] [--passes N | --cycles N] [--json] [--short] [--out DIR]
 //            [--rerun SLOWEST.json [--repeats N]] [--scenario FILE] [--cpu-clock] [--no-rt] [--callgrind]
+//            [--no-clock]
 //
 // Worst-case timing of the full firmware cycle (issue 11, docs/bench.md): a recorded session
 // (default: scenario B with a 50 000-point cloud, recorded into OUT/session_B_suction_bin_50k
@@ -144,7 +145,7 @@ struct BenchOptions {
   int passes = 0;
   std::uint64_t cycles = 0;
   int repeats = 5;
-  bool json = false, short_run = false, cpu_clock = false, no_rt = false, callgrind = false;
+  bool json = false, short_run = false, cpu_clock = false, no_rt = false, callgrind = false, no_clock = false;
 };
 
 // ---- samples and statistics ------------------------------------------------------------------
@@ -505,7 +506,7 @@ int bench(const BenchOptions& o, const SessionManifest& m, double record_s, std:
   }
   int passes = o.passes;
   std::uint64_t want = o.cycles;
-  if (o.callgrind) {
+  if (o.callgrind || o.no_clock) {
     if (passes == 0 && want == 0) passes = 1;
   } else if (o.short_run) {
     if (passes == 0 && want == 0) passes = 1;
@@ -514,7 +515,7 @@ int bench(const BenchOptions& o, const SessionManifest& m, double record_s, std:
   }
   if (want != 0) passes = static_cast<int>((want + session_cycles - 1) / session_cycles);
 
-  const bool use_clock = !o.callgrind;
+  const bool use_clock = !o.callgrind && !o.no_clock;
   std::int64_t (*clock)() = use_clock ? (o.cpu_clock ? &threadCpuNs : &wallNs) : nullptr;
   const RtState rt = setUpRt(!o.no_rt && !o.callgrind);
   const bool hook = allocHookWorks();
@@ -829,6 +830,8 @@ void addBenchCommand(CLI::App& app, Runner& run) {
   cmd->add_flag("--no-rt", opts->no_rt, "no mlockall / SCHED_FIFO");
   cmd->add_flag("--callgrind", opts->callgrind,
                 "for scripts/callgrind-bench.sh: no clock, no real-time set-up, callgrind collection toggled around each cycle()");
+  cmd->add_flag("--no-clock", opts->no_clock,
+                "no per-part clock (figures are zero; for callgrind --toggle-collect runs without the client requests)");
   cmd->callback([&run, opts] { run = [opts] { return runBench(*opts); }; });
 }
 
