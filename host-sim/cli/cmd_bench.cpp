@@ -355,11 +355,14 @@ void printFootprint(const json& f, std::ostream& os) {
 
 struct RtState {
   bool memory_locked = false, fifo_available = false;
+  int policy = SCHED_OTHER;  ///< the thread's own policy and priority (e.g. from chrt), restored after each pass
+  sched_param param{};
   std::vector<std::string> warnings;
 };
 
 /// mlockall + stack prefault (rt_setup.cpp, as the firmware), and whether SCHED_FIFO can be
-/// had (probed and dropped again: it is held only around the cycle loops, see fifo()).
+/// had (probed, then back to the thread's own policy: FIFO is held only around the cycle
+/// loops, see fifo(); under `chrt -f 80` the whole run stays SCHED_FIFO).
 RtState setUpRt(bool enable) {
   RtState r;
   if (!enable) return r;
@@ -368,12 +371,12 @@ RtState setUpRt(bool enable) {
   const firmware::RtReport rep = firmware::setUpRealTime(o);
   r.memory_locked = rep.memory_locked;
   r.warnings = rep.warnings;
+  static_cast<void>(pthread_getschedparam(pthread_self(), &r.policy, &r.param));
   sched_param p{};
   p.sched_priority = 80;
   if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0) {
     r.fifo_available = true;
-    p.sched_priority = 0;
-    static_cast<void>(pthread_setschedparam(pthread_self(), SCHED_OTHER, &p));
+    static_cast<void>(pthread_setschedparam(pthread_self(), r.policy, &r.param));
   } else {
     r.warnings.push_back("SCHED_FIFO refused (no CAP_SYS_NICE / rtprio limit): timed as SCHED_OTHER");
   }
@@ -382,21 +385,29 @@ RtState setUpRt(bool enable) {
 
 void fifo(const RtState& rt, bool on) {
   if (!rt.fifo_available) return;
-  sched_param p{};
-  p.sched_priority = on ? 80 : 0;
-  static_cast<void>(pthread_setschedparam(pthread_self(), on ? SCHED_FIFO : SCHED_OTHER, &p));
+  if (on) {
+    sched_param p{};
+    p.sched_priority = 80;
+    static_cast<void>(pthread_setschedparam(pthread_self(), SCHED_FIFO, &p));
+  } else {
+    static_cast<void>(pthread_setschedparam(pthread_self(), rt.policy, &rt.param));
+  }
 }
 
 /// True when the counting hook sees C and C++ allocations on this thread.
 bool allocHookWorks() {
 #if RAMO_BENCH_COUNT_ALLOCS
+  static void* volatile sink = nullptr;  // the pointers escape: no new/delete elision
   t_allocations = 0;
   t_counting = true;
   auto* p = new std::vector<int>(16);
+  sink = p;
   void* q = std::malloc(32);
+  sink = q;
   t_counting = false;
   std::free(q);
   delete p;
+  sink = nullptr;
   const bool ok = t_allocations >= 3;  // the vector object, its buffer, malloc
   t_allocations = 0;
   return ok;
@@ -435,6 +446,7 @@ struct RunResult {
   std::vector<std::uint64_t> qp_iterations_per_pass;
   std::vector<std::uint64_t> command_hash_per_pass;
   std::vector<std::uint64_t> cycles_per_pass;
+  std::uint64_t controller_steps = 0;
   int cloud_points = 0;
   long allocations = 0;
   double load_s = 0.0, prepare_s = 0.0, cycles_s = 0.0;
@@ -488,6 +500,7 @@ RunResult timedRun(const SessionManifest& m, int passes, std::uint64_t want_cycl
     r.cycles_s += 1e-9 * static_cast<double>(cycle_ns);
     done += replay.cyclesRun();
     r.cycles_per_pass.push_back(replay.cyclesRun());
+    r.controller_steps += replay.controllerSteps();
     r.qp_iterations_per_pass.push_back(replay.qpIterationsTotal());
     r.command_hash_per_pass.push_back(firmware::commandHash(app));
     r.cloud_points = std::max(r.cloud_points, app.perception().cloud().size());
@@ -572,7 +585,7 @@ int bench(const BenchOptions& o, const SessionManifest& m, double record_s, std:
   for (std::size_t c = 0; c + 1 < kComponents.size(); ++c) j["components"][kComponents[c].name] = statsJson(componentStats(s, kComponents[c]));
   j["qp_iterations_max"] = s[most_iter].qp_iterations;
   j["cycles"] = s.size();
-  j["controller_steps"] = componentStats(s, kComponents[7]).n;
+  j["controller_steps"] = r.controller_steps;
   j["passes"] = r.cycles_per_pass.size();
   j["session"] = m.dir;
   j["session_name"] = m.name;
