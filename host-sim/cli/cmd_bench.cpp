@@ -398,6 +398,7 @@ void fifo(const RtState& rt, bool on) {
 bool allocHookWorks() {
 #if RAMO_BENCH_COUNT_ALLOCS
   static void* volatile sink = nullptr;  // the pointers escape: no new/delete elision
+  static_cast<void>(sink);
   t_allocations = 0;
   t_counting = true;
   auto* p = new std::vector<int>(16);
@@ -407,8 +408,9 @@ bool allocHookWorks() {
   t_counting = false;
   std::free(q);
   delete p;
+  const bool escaped = sink != nullptr;
   sink = nullptr;
-  const bool ok = t_allocations >= 3;  // the vector object, its buffer, malloc
+  const bool ok = escaped && t_allocations >= 3;  // the vector object, its buffer, malloc
   t_allocations = 0;
   return ok;
 #else
