@@ -376,11 +376,32 @@ RtState setUpRt(bool enable) {
   p.sched_priority = 80;
   if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0) {
     r.fifo_available = true;
+    static_cast<void>(setpriority(PRIO_PROCESS, 0, -20));  // this thread, for its SCHED_OTHER phases
     static_cast<void>(pthread_setschedparam(pthread_self(), r.policy, &r.param));
   } else {
     r.warnings.push_back("SCHED_FIFO refused (no CAP_SYS_NICE / rtprio limit): timed as SCHED_OTHER");
   }
   return r;
+}
+
+/// A FIFO thread that runs on for more than the kernel's RT budget (sched_rt_runtime_us,
+/// 0.95 s of every 1 s) is throttled for the rest of the period (50-65 ms stalls seen here):
+/// loading a session is ~2 s of CPU and a pass ~1.7 s (mostly the untimed k-d tree builds).
+/// So loading runs SCHED_OTHER (even under chrt; nice -20 when permitted) and the pass loop,
+/// SCHED_FIFO, rests 60 ms after every 0.4 s, between cycles, never inside one. (Running
+/// prepare() SCHED_OTHER instead lets other processes in between the cycles: medians up 50%
+/// on a busy machine.)
+constexpr std::int64_t kRunBeforeRestNs = 400000000, kRestNs = 60000000;
+void rest() {
+  timespec ts{0, static_cast<long>(kRestNs)};
+  static_cast<void>(nanosleep(&ts, nullptr));
+}
+
+void other(const RtState& rt) {
+  if (!rt.fifo_available) return;
+  sched_param p{};
+  p.sched_priority = 0;
+  static_cast<void>(pthread_setschedparam(pthread_self(), SCHED_OTHER, &p));
 }
 
 void fifo(const RtState& rt, bool on) {
@@ -472,12 +493,18 @@ RunResult timedRun(const SessionManifest& m, int passes, std::uint64_t want_cycl
     o.clock_ns = clock;
     o.max_cycles = sessionCyclesForPass(m.cycles, want_cycles, done);
     const std::int64_t l0 = wallNs();
+    other(rt);
     SessionReplay<D> replay(m, o);
     r.load_s += 1e-9 * static_cast<double>(wallNs() - l0);
     firmware::Application<D>& app = replay.app();
     std::int64_t prepare_ns = 0, cycle_ns = 0;
     fifo(rt, true);
+    std::int64_t running_since = wallNs();
     while (replay.more()) {
+      if (rt.fifo_available && wallNs() - running_since > kRunBeforeRestNs) {
+        rest();
+        running_since = wallNs();
+      }
       const std::int64_t p0 = wallNs();
       replay.prepare();
       const std::int64_t p1 = wallNs();
@@ -690,6 +717,7 @@ int rerun(const BenchOptions& o, const SessionManifest& m, std::uint64_t target,
     ro.capture = false;
     ro.clock_ns = clock;
     ro.max_cycles = target + 1;
+    other(rt);
     SessionReplay<D> replay(m, ro);
     // Untimed up to the cycle (its own timing is discarded) ...
     while (replay.cyclesRun() < target) {
