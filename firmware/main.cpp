@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "ramo/firmware/perception_udp.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/rt_setup.hpp"
+#include "ramo/firmware/session.hpp"
 #include "ramo/firmware/signals.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
 #include "ramo/hal/socketcan_bus.hpp"
@@ -26,7 +28,8 @@ namespace {
 using namespace ramo;
 
 struct Args {
-  std::string config_dir, task, bus, replay, cloud;
+  std::string config_dir, task, bus, replay, cloud, record;
+  std::size_t record_mb = 256;
   firmware::RtOptions rt;
   firmware::FirmwareOptions fw;
   std::uint64_t max_cycles = 0;
@@ -49,6 +52,9 @@ void usage(std::FILE* out) {
                "  --hold-timeout S        stale perception longer than S s -> safe stop (default 2)\n"
                "  --cycles N              stop (safe stop) after N cycles\n"
                "  --udp-port P            receive object poses and clouds on 127.0.0.1:P (docs/firmware.md)\n"
+               "  --record DIR            record the session (every bus frame, every perception update) into DIR\n"
+               "                          for `ramo session replay` (docs/recording.md)\n"
+               "  --record-mb N           memory for the bus log while recording (default 256; ~0.65 MB/s)\n"
                "signals: SIGINT/SIGTERM safe stop and exit, SIGUSR1 print the cycle statistics\n");
 }
 
@@ -72,6 +78,8 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--hold-timeout") a.fw.hold_timeout_s = std::stod(value());
     else if (k == "--cycles") a.max_cycles = std::stoull(value());
     else if (k == "--udp-port") a.udp_port = std::stoi(value());
+    else if (k == "--record") a.record = value();
+    else if (k == "--record-mb") a.record_mb = std::stoull(value());
     else if (k == "--help" || k == "-h") {
       usage(stdout);
       std::exit(0);
@@ -120,6 +128,12 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
       owned.push_back(std::move(s));
     }
   }
+  std::unique_ptr<firmware::SessionRecorder> recorder;
+  if (!a.record.empty()) {
+    if (a.record_mb == 0) throw config::ConfigError(a.record, 0, "--record-mb must be positive");
+    recorder = std::make_unique<firmware::SessionRecorder>(a.record, buses, bus, a.record_mb << 20);
+    buses = recorder->buses();
+  }
   firmware::FirmwareOptions fo = a.fw;
   fo.stop_flag = &firmware::stopFlag();
   fo.report_flag = &firmware::reportFlag();
@@ -137,8 +151,10 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
     clock = mono_clock.get();
   }
   app->perception().publishObject(object, clock->nowNs());
+  if (recorder) recorder->object(object, clock->nowNs());
   if (!a.cloud.empty()) {
     const config::PointCloudData pc = config::loadPcd(a.cloud);
+    if (recorder) recorder->cloud(pc.points.data(), static_cast<int>(pc.points.size()), clock->nowNs());
     if (app->perception().publishCloud(pc.points.data(), static_cast<int>(pc.points.size()), clock->nowNs()) !=
         collision::CloudBuildStatus::kOk) {
       std::fprintf(stderr, "ramo-firmware: %s has more points than the compiled capacity %d\n", a.cloud.c_str(),
@@ -158,7 +174,30 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
       std::fprintf(stderr, "ramo-firmware: %s\n", error.c_str());
       return 2;
     }
-    firmware::startUdpPerception(udp, *clock, app->perception());
+    if (recorder) {
+      // Publish and record, on the receiver thread.
+      struct Sinks {
+        firmware::PerceptionHandoff<D::kCloudCapacity>* handoff;
+        firmware::SessionRecorder* recorder;
+      };
+      static Sinks sinks{};
+      sinks = {&app->perception(), recorder.get()};
+      udp.start(
+          *clock, &sinks,
+          [](void* c, const Pose& p, std::int64_t t) {
+            auto* k = static_cast<Sinks*>(c);
+            k->handoff->publishObject(p, t);
+            k->recorder->object(p, t);
+          },
+          [](void* c, const Vec3* pts, int n, std::int64_t t) {
+            auto* k = static_cast<Sinks*>(c);
+            k->recorder->cloud(pts, n, t);
+            return k->handoff->publishCloud(pts, n, t) == collision::CloudBuildStatus::kOk;
+          },
+          static_cast<std::size_t>(D::kCloudCapacity));
+    } else {
+      firmware::startUdpPerception(udp, *clock, app->perception());
+    }
     std::fprintf(stderr, "ramo-firmware: perception on udp 127.0.0.1:%u\n", static_cast<unsigned>(udp.port()));
   }
   firmware::installSignalHandlers();
@@ -175,9 +214,11 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
   typename firmware::Application<D>::VecJ first_target = firmware::Application<D>::VecJ::Zero();
   bool have_first = false;
   double max_displacement = 0.0, max_speed = 0.0;
+  if (recorder) recorder->setStart(clock->nowNs());
   for (;;) {
     app->runCycle(*clock);
     ++n;
+    if (recorder) recorder->afterCycle(app->cycles(), app->faults());
     if (app->commanding()) {
       if (!have_first) {
         first_target = app->targets();
@@ -204,6 +245,19 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
                static_cast<unsigned long long>(app->cyclesIn(firmware::SupervisorState::kApproach)), max_displacement,
                max_speed);
   firmware::printCycleStats(app->stats(), stderr);
+  if (recorder) {
+    udp.stop();  // no perception thread writes to the recorder any more
+    const std::uint64_t recorded = recorder->finish(std::filesystem::path(a.task).stem().string() + "_firmware",
+                                                    std::filesystem::absolute(a.task).string(),
+                                                    std::filesystem::absolute(a.bus).string(), a.fw, app->period());
+    std::fprintf(stderr, "ramo-firmware: recorded %llu cycles into %s\n", static_cast<unsigned long long>(recorded),
+                 a.record.c_str());
+    if (recorder->linesDropped() != 0u) {
+      std::fprintf(stderr, "ramo-firmware: WARNING: the recording buffer was full: %llu bus log lines dropped, the session "
+                   "ends at cycle %llu (raise --record-mb)\n",
+                   static_cast<unsigned long long>(recorder->linesDropped()), static_cast<unsigned long long>(recorded));
+    }
+  }
   return (app->faults() & ~firmware::fw_fault::kSignal) == 0u ? 0 : 1;
 }
 

@@ -87,7 +87,7 @@ SessionManifest loadSessionManifest(const std::string& dir) {
   if (!root.IsMap()) r.fail(root, "expected a map of session keys");
   r.allowKeys(root,
               {"format", "name", "recorded_by", "task", "bus", "cycles", "period", "perception_max_age", "hold_timeout",
-               "watchdog", "bus_log", "perception", "golden"},
+               "watchdog", "bus_log", "perception", "golden", "stop_cycle"},
               "session");
   SessionManifest m;
   m.dir = dir;
@@ -128,6 +128,11 @@ SessionManifest loadSessionManifest(const std::string& dir) {
   if (root["perception_max_age"]) m.perception_max_age_s = r.nonNegative(root["perception_max_age"], "perception_max_age");
   if (root["hold_timeout"]) m.hold_timeout_s = r.nonNegative(root["hold_timeout"], "hold_timeout");
   if (root["watchdog"]) m.watchdog_s = r.nonNegative(root["watchdog"], "watchdog");
+  if (root["stop_cycle"]) {
+    const int sc = r.integer(root["stop_cycle"], "stop_cycle");
+    if (sc < 0 || static_cast<std::uint64_t>(sc) >= m.cycles) r.fail(root["stop_cycle"], "stop_cycle: expected 0 .. cycles - 1");
+    m.stop_cycle = static_cast<std::uint64_t>(sc);
+  }
   return m;
 }
 
@@ -154,6 +159,7 @@ void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
       << "bus_log: " << m.bus_log << "\n"
       << "perception: " << m.perception << "\n";
   if (!m.golden.empty()) out << "golden: " << m.golden << "\n";
+  if (m.stop_cycle) out << "stop_cycle: " << *m.stop_cycle << "\n";
   out.close();
   if (!out) throw config::ConfigError(file, 0, "write error");
 }
@@ -449,6 +455,157 @@ StreamComparison compareCommandStreams(std::string_view golden, std::string_view
   return c;
 }
 
+// ---- recording on the target ---------------------------------------------------------------
+
+void CycleTimeBus::advanceTo(std::int64_t time_us) {
+  if (!have_origin_) {
+    origin_us_ = time_us;
+    have_origin_ = true;
+  }
+  const std::int64_t since = time_us - origin_us_;
+  const std::int64_t whole = since >= 0 ? since / period_us_ : -((-since + period_us_ - 1) / period_us_);
+  inner_.advanceTo(origin_us_ + whole * period_us_);
+}
+
+SessionRecorder::SessionRecorder(std::string dir, const std::vector<hal::CanBus*>& inner, const config::BusConfig& bus,
+                                 std::size_t buffer_bytes)
+    : dir_(std::move(dir)), period_ns_(std::llround(bus.cycle_period_s * 1e9)) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec || !fs::is_directory(dir_)) throw config::ConfigError(dir_, 0, "cannot create the recording directory");
+  writer_ = std::make_unique<hal::CandumpWriter>(static_cast<std::FILE*>(nullptr), buffer_bytes, false);
+  const std::int64_t period_us = std::max<std::int64_t>(1, period_ns_ / 1000);
+  for (std::size_t b = 0; b < inner.size(); ++b) {
+    hal::RecordingOptions ro;
+    ro.direction_suffix = true;
+    ro.interface = b < bus.buses.size() ? bus.buses[b].interface : std::string();
+    recorders_.push_back(std::make_unique<hal::RecordingBus>(*inner[b], *writer_, ro));
+    timed_.push_back(std::make_unique<CycleTimeBus>(*recorders_.back(), period_us));
+  }
+  perception_ = std::make_unique<PerceptionLogWriter>((fs::path(dir_) / "perception.bin.gz").string());
+}
+
+SessionRecorder::~SessionRecorder() = default;
+
+std::vector<hal::CanBus*> SessionRecorder::buses() const {
+  std::vector<hal::CanBus*> out;
+  for (const auto& t : timed_) out.push_back(t.get());
+  return out;
+}
+
+std::uint64_t SessionRecorder::cycleOf(std::int64_t stamp_ns) const {
+  if (!started_.load(std::memory_order_acquire)) return 0;
+  const std::int64_t since = stamp_ns - start_ns_.load(std::memory_order_acquire);
+  if (since <= 0) return 0;
+  return static_cast<std::uint64_t>((since + period_ns_ - 1) / period_ns_);  // the first cycle at or after it
+}
+
+void SessionRecorder::object(const Pose& pose, std::int64_t stamp_ns) {
+  const std::lock_guard<std::mutex> lock(perception_mutex_);
+  const std::int64_t start = started_.load() ? start_ns_.load() : stamp_ns;
+  perception_->object(cycleOf(stamp_ns), std::max<std::int64_t>(0, stamp_ns - start), pose);
+}
+
+void SessionRecorder::cloud(const Vec3* points, int n, std::int64_t stamp_ns) {
+  const std::lock_guard<std::mutex> lock(perception_mutex_);
+  const std::int64_t start = started_.load() ? start_ns_.load() : stamp_ns;
+  static_cast<void>(perception_->cloud(cycleOf(stamp_ns), std::max<std::int64_t>(0, stamp_ns - start), points, n));
+}
+
+void SessionRecorder::afterCycle(std::uint64_t cycles_done, std::uint32_t faults) {
+  if (truncated_) return;
+  if ((faults & fw_fault::kSignal) != 0u && !stop_cycle_ && cycles_done > 0) stop_cycle_ = cycles_done - 1;
+  if (writer_->linesDropped() != 0u) {
+    truncated_ = true;  // the cycle that overflowed is incomplete
+    return;
+  }
+  complete_cycles_ = cycles_done;
+}
+
+std::uint64_t SessionRecorder::linesDropped() const { return writer_->linesDropped(); }
+
+std::uint64_t SessionRecorder::finish(const std::string& name, const std::string& task_file, const std::string& bus_file,
+                                      const FirmwareOptions& options, double period_s) {
+  writeGzipFile((fs::path(dir_) / "bus.log.gz").string(), writer_->text());
+  {
+    const std::lock_guard<std::mutex> lock(perception_mutex_);
+    perception_->close();
+  }
+  SessionManifest m;
+  m.name = name;
+  m.recorded_by = "ramo-firmware";
+  m.task_file = task_file;
+  m.bus_file = bus_file;
+  m.cycles = std::max<std::uint64_t>(1, complete_cycles_);
+  m.period_s = period_s;
+  m.perception_max_age_s = options.perception_max_age_s;
+  m.hold_timeout_s = options.hold_timeout_s;
+  m.watchdog_s = options.watchdog_s;
+  if (stop_cycle_ && *stop_cycle_ < m.cycles) m.stop_cycle = stop_cycle_;
+  writeSessionManifest(dir_, m);
+  return m.cycles;
+}
+
+namespace {
+
+/// One cycle's frames, grouped by interface (stable), as " iface:ID#DATA" words.
+std::string normalisedFrames(const std::vector<std::string_view>& words, std::size_t first) {
+  std::vector<std::string_view> f(words.begin() + static_cast<std::ptrdiff_t>(first), words.end());
+  std::stable_sort(f.begin(), f.end(), [](std::string_view a, std::string_view b) {
+    return a.substr(0, a.find(':')) < b.substr(0, b.find(':'));
+  });
+  std::string out;
+  for (std::string_view w : f) {
+    out += ' ';
+    out.append(w);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string txStreamFromLog(std::string_view log_text, double period_s, std::uint64_t cycles) {
+  std::vector<std::vector<std::string>> per_cycle(static_cast<std::size_t>(cycles));
+  const std::vector<std::string_view> lines = splitLines(log_text);
+  bool have_t0 = false;
+  std::int64_t t0 = 0;
+  const auto period_us = static_cast<std::int64_t>(std::llround(period_s * 1e6));
+  for (std::string_view line : lines) {
+    hal::CandumpRecord r;
+    if (hal::parseCandumpLine(line, r) != hal::CandumpParseResult::kOk) continue;
+    if (!have_t0) {
+      t0 = r.time_us;
+      have_t0 = true;
+    }
+    if (r.direction != 'T') continue;
+    const std::int64_t k = (r.time_us - t0) / std::max<std::int64_t>(1, period_us);
+    if (k < 0 || static_cast<std::uint64_t>(k) >= cycles) continue;
+    std::string w;
+    appendFrame(w, std::string(r.ifaceName()), r.frame);
+    per_cycle[static_cast<std::size_t>(k)].push_back(w.substr(1));
+  }
+  std::string out;
+  for (std::size_t k = 0; k < per_cycle.size(); ++k) {
+    std::vector<std::string_view> words;
+    for (const std::string& w : per_cycle[k]) words.push_back(w);
+    out += std::to_string(k) + " - -" + normalisedFrames(words, 0) + "\n";
+  }
+  return out;
+}
+
+std::string framesOnly(std::string_view stream) {
+  std::string out;
+  for (std::string_view line : splitLines(stream)) {
+    const std::vector<std::string_view> w = splitWords(line);
+    if (w.empty()) continue;
+    out.append(w[0]);
+    out += " - -";
+    out += normalisedFrames(w, std::min<std::size_t>(3, w.size()));
+    out += '\n';
+  }
+  return out;
+}
+
 // ---- replay ---------------------------------------------------------------------------------
 
 std::size_t sessionToolDofs(const SessionManifest& m) {
@@ -512,6 +669,7 @@ void SessionReplay<D>::prepare() {
 template <class D>
 void SessionReplay<D>::cycle() {
   const std::uint64_t steps = app_->controllerSteps();
+  if (manifest_.stop_cycle && *manifest_.stop_cycle == cycle_) app_->requestStop();
   app_->runCycle(clock_);
   if (app_->controllerSteps() != steps) {
     const int it = app_->controllerOutputs().qp_iterations;

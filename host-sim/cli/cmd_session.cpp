@@ -76,7 +76,24 @@ int runReplay(const SessionCliOptions& o) {
     }
     j["golden"] = "updated";
   } else if (golden_path.empty()) {
-    j["golden"] = "none";
+    // A firmware recording has no golden, but its bus log holds what the firmware sent:
+    // the replay must send the same frames in the same cycles.
+    const std::string log = firmware::readFileMaybeGzip((fs::path(m.dir) / m.bus_log).string());
+    const std::string tx = firmware::txStreamFromLog(log, m.period_s, s.cycles);
+    if (tx.find(':') == std::string::npos) {
+      j["golden"] = "none";
+    } else {
+      const firmware::StreamComparison c = firmware::compareCommandStreams(tx, firmware::framesOnly(s.stream), {});
+      j["golden"] = c.equal ? "identical to the recorded frames" : "differs from the recorded frames";
+      if (!c.equal) {
+        j["first_difference_cycle"] = c.first_difference_cycle;
+        j["differing_cycles"] = c.differing_lines;
+        std::cerr << "ramo session: " << m.name << ": the replay's frames differ from the recorded ones at cycle "
+                  << c.first_difference_cycle << " (" << c.differing_lines << " cycles differ)\n"
+                  << c.what << "\n";
+        rc = kExitFailed;
+      }
+    }
   } else {
     const std::string golden = firmware::readFileMaybeGzip(golden_path);
     firmware::StreamTolerance tol;

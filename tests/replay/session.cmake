@@ -31,3 +31,16 @@ if(RAMO_BUILD_TOOLS)
            -DEXPECT_RC=1 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
   set_tests_properties(cli_session_replay_short_differs PROPERTIES LABELS replay FIXTURES_REQUIRED session_E)
 endif()
+# ramo-firmware --record: a firmware run (here against the committed candump session, on
+# the simulated clock) recorded as a session; its replay sends the recorded frames cycle
+# for cycle, including the stop request of --cycles.
+if(RAMO_BUILD_TOOLS AND TARGET ramo-firmware)
+  add_test(NAME cli_firmware_record COMMAND ramo-firmware --task ${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml
+           --bus ${PROJECT_SOURCE_DIR}/config/buses/ur10e_3bus.yaml --replay ${PROJECT_SOURCE_DIR}/tests/data/firmware_session.log
+           --cycles 120 --record ${CMAKE_CURRENT_BINARY_DIR}/session_out/firmware)
+  set_tests_properties(cli_firmware_record PROPERTIES LABELS replay FIXTURES_SETUP session_fw
+                       PASS_REGULAR_EXPRESSION "recorded 180 cycles")
+  add_test(NAME cli_session_replay_firmware_recording COMMAND ramo session replay ${CMAKE_CURRENT_BINARY_DIR}/session_out/firmware)
+  set_tests_properties(cli_session_replay_firmware_recording PROPERTIES LABELS replay FIXTURES_REQUIRED session_fw
+                       PASS_REGULAR_EXPRESSION "golden: identical to the recorded frames")
+endif()

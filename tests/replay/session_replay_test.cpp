@@ -31,8 +31,9 @@ constexpr bool kExact = false;
 constexpr bool kExact = true;
 #endif
 /// Position counts an RPDO1 target may differ by on aarch64 (2^20 counts/rev encoders in
-/// ur10e_3bus.yaml: 1 count = 6 µrad).
-constexpr std::int32_t kAarch64ToleranceCounts = 64;
+/// ur10e_3bus.yaml: 1 count = 6 µrad). Measured under qemu-aarch64: at most 1 count (A),
+/// 0 in B and E; the states, controlwords and QP iteration counts are identical.
+constexpr std::int32_t kAarch64ToleranceCounts = 4;
 
 std::string src(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
 

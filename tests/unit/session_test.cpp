@@ -247,4 +247,40 @@ TEST(CommandStreams, CaptureBusKeepsTheSentFramesOfOneCycle) {
   EXPECT_EQ(s.text().substr(0, 40), "7 ready 0000000000001234 can0:203#000000");
 }
 
+/// Records the times it is advanced to.
+class TimeProbe final : public hal::CanBus {
+ public:
+  hal::SendResult send(const hal::CanFrame&) override { return hal::SendResult::kOk; }
+  hal::ReceiveResult receive(hal::CanFrame&) override { return hal::ReceiveResult::kEmpty; }
+  [[nodiscard]] hal::BusState state() const override { return hal::BusState::kErrorActive; }
+  [[nodiscard]] const hal::BusCounters& counters() const override { return c_; }
+  [[nodiscard]] std::string_view name() const override { return "probe"; }
+  void advanceTo(std::int64_t t) override { last = t; }
+  std::int64_t last = -1;
+
+ private:
+  hal::BusCounters c_;
+};
+
+TEST(CycleTimeBus, HandsOnTheCyclesNominalTime) {
+  TimeProbe probe;
+  firmware::CycleTimeBus b(probe, 1000);
+  b.advanceTo(5'000'017);  // the first cycle: the origin
+  EXPECT_EQ(probe.last, 5'000'017);
+  b.advanceTo(5'001'017 + 420);  // 420 µs late
+  EXPECT_EQ(probe.last, 5'001'017);
+  b.advanceTo(5'004'017 + 999);  // an overrun: deadlines skipped, still whole periods
+  EXPECT_EQ(probe.last, 5'004'017);
+  b.advanceTo(5'000'000);  // a clock step backwards stays on the grid
+  EXPECT_EQ(probe.last, 4'999'017);
+}
+
+TEST_F(SessionFiles, AStopCycleOutsideTheSessionIsRefused) {
+  validSession("stop_cycle: 10\n");
+  const std::string e = errorOf([&] { static_cast<void>(firmware::loadSessionManifest(dir_)); });
+  EXPECT_NE(e.find("stop_cycle"), std::string::npos) << e;
+  validSession("stop_cycle: 4\n");
+  EXPECT_EQ(*firmware::loadSessionManifest(dir_).stop_cycle, 4u);
+}
+
 }  // namespace

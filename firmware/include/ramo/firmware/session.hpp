@@ -21,9 +21,11 @@
 /// firmware cycle and allocates nothing when command capture is off.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +36,7 @@
 #include "ramo/firmware/application.hpp"
 #include "ramo/hal/can_bus.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
+#include "ramo/hal/recording_bus.hpp"
 
 namespace ramo::firmware {
 
@@ -62,6 +65,9 @@ struct SessionManifest {
   std::string bus_log = "bus.log.gz";
   std::string perception = "perception.bin.gz";
   std::string golden;  ///< "" when the session has no golden stream
+  /// The cycle in which a stop was requested (a signal, --cycles): an input of the cycle
+  /// like any frame; the replay requests the stop before running that cycle.
+  std::optional<std::uint64_t> stop_cycle;
   std::string dir;     ///< the session directory (set by loadSessionManifest)
 };
 
@@ -180,6 +186,82 @@ struct StreamComparison {
 /// Compares a stream against the golden (both the text of CommandStream).
 [[nodiscard]] StreamComparison compareCommandStreams(std::string_view golden, std::string_view actual,
                                                      const StreamTolerance& tolerance);
+
+// ---- recording on the target (ramo-firmware --record) ---------------------------------------
+
+/// A CanBus decorator that hands the inner bus the cycle's nominal time instead of the
+/// wake-up time: origin + whole periods (the origin is the first advanceTo). Put between the
+/// application and a RecordingBus, so that every frame received in a cycle is stamped with
+/// that cycle's time even when the wake-up was late, and a replay on the simulated clock
+/// delivers it in the same cycle. Allocation-free.
+class CycleTimeBus final : public hal::CanBus {
+ public:
+  CycleTimeBus(hal::CanBus& inner, std::int64_t period_us) : inner_(inner), period_us_(period_us > 0 ? period_us : 1) {}
+  [[nodiscard]] hal::SendResult send(const hal::CanFrame& frame) override { return inner_.send(frame); }
+  [[nodiscard]] hal::ReceiveResult receive(hal::CanFrame& frame) override { return inner_.receive(frame); }
+  [[nodiscard]] hal::BusState state() const override { return inner_.state(); }
+  [[nodiscard]] const hal::BusCounters& counters() const override { return inner_.counters(); }
+  [[nodiscard]] std::string_view name() const override { return inner_.name(); }
+  void advanceTo(std::int64_t time_us) override;
+
+ private:
+  hal::CanBus& inner_;
+  std::int64_t period_us_;
+  std::int64_t origin_us_ = 0;
+  bool have_origin_ = false;
+};
+
+/// Records a firmware run as a session (docs/recording.md): every bus through CycleTimeBus
+/// and RecordingBus into one in-memory candump buffer (`buffer_bytes`; the cycle only
+/// formats into it — no I/O, no allocation; lines beyond it are dropped and the session
+/// ends at the last complete cycle), every perception update with the cycle that first
+/// sees it. finish() writes the files, off the cycle.
+class SessionRecorder {
+ public:
+  SessionRecorder(std::string dir, const std::vector<hal::CanBus*>& inner, const config::BusConfig& bus,
+                  std::size_t buffer_bytes);
+  SessionRecorder(const SessionRecorder&) = delete;
+  SessionRecorder& operator=(const SessionRecorder&) = delete;
+  ~SessionRecorder();
+  /// The decorated buses, to give to the Application.
+  [[nodiscard]] std::vector<hal::CanBus*> buses() const;
+  /// The cycle clock's time of cycle 0 (stamps are stored relative to it). Before it is
+  /// set, updates belong to cycle 0.
+  void setStart(std::int64_t start_ns) { start_ns_.store(start_ns, std::memory_order_release); started_.store(true); }
+  /// Perception (the producer thread, or start-up): published to the cycle by the caller.
+  void object(const Pose& pose, std::int64_t stamp_ns);
+  void cloud(const Vec3* points, int n, std::int64_t stamp_ns);
+  /// The cycle thread, after each cycle: `cycles_done` cycles are complete; `faults` the
+  /// application's (a stop signal taken in this cycle is recorded). Allocation-free.
+  void afterCycle(std::uint64_t cycles_done, std::uint32_t faults);
+  /// Writes bus.log.gz, perception.bin.gz and session.yaml; returns the cycles recorded.
+  std::uint64_t finish(const std::string& name, const std::string& task_file, const std::string& bus_file,
+                       const FirmwareOptions& options, double period_s);
+  [[nodiscard]] std::uint64_t linesDropped() const;
+
+ private:
+  [[nodiscard]] std::uint64_t cycleOf(std::int64_t stamp_ns) const;
+  std::string dir_;
+  std::int64_t period_ns_;
+  std::unique_ptr<hal::CandumpWriter> writer_;
+  std::vector<std::unique_ptr<CycleTimeBus>> timed_;
+  std::vector<std::unique_ptr<hal::RecordingBus>> recorders_;
+  std::unique_ptr<PerceptionLogWriter> perception_;
+  std::mutex perception_mutex_;
+  std::atomic<std::int64_t> start_ns_{0};
+  std::atomic<bool> started_{false};
+  std::uint64_t complete_cycles_ = 0;
+  std::optional<std::uint64_t> stop_cycle_;
+  bool truncated_ = false;
+};
+
+/// The frames a recording sent (its " T" lines), as a command stream without states and
+/// hashes: `<cycle> - - <iface>:<ID>#<DATA> ...`, the cycle from the line's time (whole
+/// periods since the log's first line). With framesOnly() both sides compare frame for frame.
+[[nodiscard]] std::string txStreamFromLog(std::string_view log_text, double period_s, std::uint64_t cycles);
+/// A command stream reduced to what txStreamFromLog() gives: states and hashes replaced by
+/// "-", frames of each cycle grouped by interface in a stable order.
+[[nodiscard]] std::string framesOnly(std::string_view stream);
 
 // ---- replay ---------------------------------------------------------------------------------
 
