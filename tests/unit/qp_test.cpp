@@ -260,6 +260,7 @@ TEST(Qp, IterationCapReturnsTheBestIterate) {
   for (int j = 0; j < 4; ++j) addRow(p, {j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0, j == 3 ? 1.0 : 0.0}, -kInf, 1.0);
   S8 s;
   s.settings.warm_start = false;
+  s.settings.crash_sweeps = 0;  // plain Goldfarb-Idnani: one row per iteration
   X8 full;
   ASSERT_EQ(s.solve(p, full), QpStatus::kOptimal);
   EXPECT_EQ(full.iterations, 4);
@@ -285,6 +286,44 @@ TEST(Qp, IterationCapReturnsTheBestIterate) {
   ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
   EXPECT_EQ(x.iterations, 0);
   EXPECT_EQ(x.warm_kept, 4);
+}
+
+TEST(Qp, CrashStartNeverChangesTheAnswer) {
+  // Cold solves with the crash guess (default) against plain Goldfarb-Idnani from the
+  // unconstrained minimum, on the controller scene with jumps: same x, same objective,
+  // and the guess is used.
+  using Problem = qp::QpProblem<40, 64>;
+  std::mt19937_64 rng(23);
+  test::ControllerScene scene(rng);
+  auto b = std::make_unique<qp::QpBuilder<40, 64>>();
+  auto p = std::make_unique<Problem>();
+  auto crash = std::make_unique<qp::QpSolver<40, 64>>();
+  auto plain = std::make_unique<qp::QpSolver<40, 64>>();
+  crash->settings.warm_start = plain->settings.warm_start = false;
+  plain->settings.crash_sweeps = 0;
+  crash->settings.max_iterations = plain->settings.max_iterations = 500;
+  qp::QpSolution<40, 64> xc, xp;
+  int crash_iters = 0, plain_iters = 0;
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_TRUE(scene.build(*b, *p));
+    ASSERT_EQ(crash->solve(*p, xc), QpStatus::kOptimal) << k;
+    ASSERT_EQ(plain->solve(*p, xp), QpStatus::kOptimal) << k;
+    EXPECT_GT(xc.crash_guess, 0) << k;
+    EXPECT_EQ(xp.crash_guess, 0) << k;
+    ASSERT_LE((xc.x.head(p->n) - xp.x.head(p->n)).lpNorm<Eigen::Infinity>(), 1e-9) << k;
+    ASSERT_NEAR(xc.objective, xp.objective, 1e-9 * (1.0 + std::abs(xp.objective)));
+    EXPECT_LE(xc.max_violation, crash->settings.feasibility_tol);
+    crash_iters += xc.iterations;
+    plain_iters += xp.iterations;
+    scene.step(rng, k % 50 == 49 ? 0.3 : 2e-3);
+  }
+  // The guess is a starting point, not a guarantee: on this scene (another seed than the
+  // bench's, with jumps) it saves little; both totals stay finite and bounded.
+  EXPECT_LT(crash_iters, 2 * plain_iters);
+  // Bit-for-bit determinism of the crash path.
+  qp::QpSolution<40, 64> again;
+  ASSERT_EQ(crash->solve(*p, again), QpStatus::kOptimal);
+  EXPECT_EQ(again.x.head(p->n), xc.x.head(p->n));
 }
 
 TEST(Qp, WarmStartNeverChangesTheAnswer) {

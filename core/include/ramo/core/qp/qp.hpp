@@ -89,6 +89,12 @@ struct QpSettings {
   double dependence_tol = 1e-10;    ///< new normal linearly dependent when |part outside active span| <= tol |n|_H^-1
   double multiplier_tol = 1e-13;    ///< dual step components r_j <= tol are treated as zero (degeneracy guard)
   bool warm_start = true;           ///< try the previous solve's active set first
+  /// Cold solves (no remembered active set, no equalities): sweeps of a dual coordinate
+  /// descent (Hildreth) that guess the active set, which is then set up like a warm start
+  /// (one blocked QR, wrong-signed multipliers dropped, the exact dual iteration from
+  /// there). The guess changes the starting point, never the answer. 0 = plain
+  /// Goldfarb-Idnani from the unconstrained minimum.
+  int crash_sweeps = 3;
 };
 
 /// Result of one solve. Multipliers satisfy H x + g = A' y + z, with y_i >= 0 at lbA,
@@ -101,7 +107,8 @@ struct QpSolution {
   double objective = 0.0;            ///< 1/2 x'Hx + g'x at x
   int iterations = 0;                ///< active-set changes (adds + drops) in this solve
   int active = 0;                    ///< size of the final active set
-  int warm_kept = 0;                 ///< constraints of the previous active set re-added and kept
+  int warm_kept = 0;                 ///< constraints of the previous active set (or the crash guess) re-added and kept
+  int crash_guess = 0;               ///< cold solves: size of the crash guess (0: no crash, see QpSettings)
   bool feasible = false;             ///< x satisfies bounds and rows within feasibility_tol
   double max_violation = 0.0;        ///< max scaled violation at x (see QpSettings)
 };
@@ -168,6 +175,7 @@ class QpSolver {
   void dropActive(int pos);
   void solveActiveSet(const Problem& p);                   // x_, u_ from J, R, active set
   [[nodiscard]] int mostViolated(const Problem& p, double& viol, int& sign);
+  int crash(const Problem& p);                             // cold-start guess as a blocked QR; its size
   void finish(const Problem& p, Solution& sol, const VecN& x);
   void remember();
 
@@ -180,6 +188,12 @@ class QpSolver {
   Eigen::Matrix<std::int8_t, NMax, 1> flip_;       // sign making R(k,k) > 0 for the set-up QR
   Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i
   Eigen::Matrix<std::int8_t, NMax, 1> warm_sign_;
+  // Crash (cold start): L^-1 n_c of every constraint, first row-major (forward
+  // substitution over all constraints at once), then one contiguous column per constraint.
+  Eigen::Matrix<double, NMax, kCMax, (kCMax > 1 ? Eigen::RowMajor : Eigen::ColMajor)> dr_;
+  Eigen::Matrix<double, NMax, kCMax> dc_;
+  Eigen::Matrix<double, kCMax, 1> lam_, dn2_;  // crash multipliers, |L^-1 n_c|^2
+  VecN v_;                                      // crash point in whitened coordinates L' x
   int warm_count_ = 0;
   int n_ = 0, m_ = 0, q_ = 0, nd_ = 0;
   bool j_ready_ = false;  // J_ holds L^-T Q for the current active set

@@ -411,6 +411,83 @@ int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign
 }
 
 template <int NMax, int MMax>
+int QpSolver<NMax, MMax>::crash(const Problem& p) {
+  // Cold-start guess of the active set: a few sweeps of Hildreth's dual coordinate descent
+  // (min over lam of the dual of the QP, one multiplier at a time, clipped to its sign) in
+  // whitened coordinates v = L' x, where n_c' x = d_c' v with d_c = L^-1 n_c and a change
+  // of lam_c moves v by that change times d_c. The constraints with a non-zero multiplier
+  // are then added as one left-looking blocked QR (addBlocked; dependent ones skipped).
+  // Nothing here decides the answer: solve() continues as after a warm set-up (wrong-signed
+  // multipliers dropped one at a time, then the exact dual iteration).
+  const int n = n_;
+  const int m = m_;
+  const int nd = nd_;
+  const int nc = n + m;
+  // dr_ = L^-1 [I, A'] by row-oriented forward substitution (contiguous rows of length nc).
+  dr_.topLeftCorner(n, nc).setZero();
+  for (int j = 0; j < n; ++j) dr_(j, j) = 1.0;
+  if (m > 0) dr_.block(0, n, n, m) = p.A.topLeftCorner(m, n).transpose();
+  for (int j = 0; j < nd; ++j) {
+    double* __restrict rj = dr_.data() + static_cast<std::ptrdiff_t>(j) * kCMax;
+    const double inv = 1.0 / L_(j, j);
+    for (int c = 0; c < nc; ++c) rj[c] *= inv;
+    for (int i = j + 1; i < nd; ++i) {
+      const double lij = L_(i, j);
+      if (lij == 0.0) continue;
+      double* __restrict ri = dr_.data() + static_cast<std::ptrdiff_t>(i) * kCMax;
+      for (int c = 0; c < nc; ++c) ri[c] -= lij * rj[c];
+    }
+  }
+  for (int j = nd; j < n; ++j) dr_.row(j).head(nc) *= 1.0 / L_(j, j);
+  dc_.topLeftCorner(n, nc) = dr_.topLeftCorner(n, nc);
+  for (int c = 0; c < nc; ++c) {
+    lam_[c] = 0.0;
+    const double lo = c < n ? p.lb[c] : p.lbA[c - n];
+    const double hi = c < n ? p.ub[c] : p.ubA[c - n];
+    const bool none = (lo == -kInf && hi == kInf) || (c >= n && !(row_norm_[c - n] > 0.0));
+    dn2_[c] = none || state_[c] != kInactive ? 0.0 : dc_.col(c).head(n).squaredNorm();
+  }
+  // Unconstrained minimum: L' x = -L^-1 g.
+  v_.head(n) = p.g.head(n);
+  forwardSolve(v_, 0);
+  v_.head(n) = -v_.head(n);
+  for (int sweep = 0; sweep < settings.crash_sweeps; ++sweep) {
+    for (int c = 0; c < nc; ++c) {
+      const double dn2 = dn2_[c];
+      if (!(dn2 > 0.0)) continue;
+      const double lo = c < n ? p.lb[c] : p.lbA[c - n];
+      const double hi = c < n ? p.ub[c] : p.ubA[c - n];
+      const double nx = dc_.col(c).head(n).dot(v_.head(n));
+      const double l0 = lam_[c];
+      // Minimiser of the dual along lam_c: the lower side pushes up (lam >= 0), the upper
+      // side down (lam <= 0), zero when neither binds (infinite bounds give +-inf: not taken).
+      double l1 = l0 + (lo - nx) / dn2;
+      if (!(l1 > 0.0)) {
+        l1 = l0 + (hi - nx) / dn2;
+        if (!(l1 < 0.0)) l1 = 0.0;
+      }
+      if (l1 != l0) {
+        v_.head(n) += (l1 - l0) * dc_.col(c).head(n);
+        lam_[c] = l1;
+      }
+    }
+  }
+  if (!v_.head(n).allFinite()) return 0;
+  int guess = 0;
+  for (int c = 0; c < nc; ++c) {
+    const double lam = lam_[c];
+    if (lam == 0.0 || !std::isfinite(lam)) continue;
+    if (lam > 0.0) {
+      d_.head(n) = dc_.col(c).head(n);
+    } else {
+      d_.head(n) = -dc_.col(c).head(n);
+    }
+    if (addBlocked(c, lam > 0.0 ? kLower : kUpper)) ++guess;
+  }
+  return guess;
+}
+
+template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::finish(const Problem& p, Solution& sol, const VecN& x) {
   const int n = n_;
   const int m = m_;
@@ -452,6 +529,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   sol.iterations = 0;
   sol.active = 0;
   sol.warm_kept = 0;
+  sol.crash_guess = 0;
   sol.feasible = false;
   sol.max_violation = kInf;
   sol.objective = 0.0;
@@ -544,7 +622,10 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       lnormal(p, c, s);
       (void)addBlocked(c, s > 0 ? kLower : kUpper);
     }
+  } else if (settings.crash_sweeps > 0 && q_ == 0) {
+    sol.crash_guess = crash(p);
   }
+  const bool setup_used = warm_used || sol.crash_guess > 0;
   solveBlocked(p);
   // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0.
   while (q_ > n_eq_active) {
@@ -590,7 +671,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     }
     // A cold start drops constraints early (and then needs J anyway): form J at once; a
     // warm start usually ends after an add or two, done without J.
-    if (!j_ready_ && !warm_used) materializeJ();
+    if (!j_ready_ && !setup_used) materializeJ();
     const std::int8_t kind = sign > 0 ? kLower : kUpper;  // every equality is active or redundant
     double u_plus = 0.0;
     bool added = false;
