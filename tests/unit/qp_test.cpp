@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "ramo/core/qp/qp.hpp"
@@ -324,6 +326,50 @@ TEST(Qp, CrashStartNeverChangesTheAnswer) {
   qp::QpSolution<40, 64> again;
   ASSERT_EQ(crash->solve(*p, again), QpStatus::kOptimal);
   EXPECT_EQ(again.x.head(p->n), xc.x.head(p->n));
+}
+
+TEST(Qp, CrashStartOnRandomDegenerateProblems) {
+  // The crash path (cold, no equalities) on random controller-like problems with duplicated
+  // and linearly combined rows: optimal, KKT residuals <= 1e-9, the same x as plain
+  // Goldfarb-Idnani, bit-for-bit repeatable.
+  using Problem = qp::QpProblem<64, 128>;
+  auto p = std::make_unique<Problem>();
+  auto crash = std::make_unique<qp::QpSolver<64, 128>>();
+  auto plain = std::make_unique<qp::QpSolver<64, 128>>();
+  crash->settings.warm_start = plain->settings.warm_start = false;
+  crash->settings.max_iterations = plain->settings.max_iterations = 1000;
+  plain->settings.crash_sweeps = 0;
+  auto xc = std::make_unique<qp::QpSolution<64, 128>>();
+  auto xp = std::make_unique<qp::QpSolution<64, 128>>();
+  auto again = std::make_unique<qp::QpSolution<64, 128>>();
+  std::mt19937_64 rng(5150);
+  int used = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    test::RandomQpShape shape;
+    shape.n_dense = std::uniform_int_distribution<int>(12, 40)(rng);
+    shape.n_slack = std::uniform_int_distribution<int>(std::max(0, 20 - shape.n_dense), 20)(rng);
+    shape.m_hard = std::uniform_int_distribution<int>(std::max(20, shape.n_slack + 8), 100)(rng) - shape.n_slack;
+    shape.n_eq = 0;
+    shape.n_duplicate = std::uniform_int_distribution<int>(0, 6)(rng);
+    shape.n_combination = std::uniform_int_distribution<int>(0, 3)(rng);
+    shape.g_scale = std::uniform_real_distribution<double>(0.5, 5.0)(rng);
+    test::randomControllerProblem(*p, shape, rng);
+    ASSERT_EQ(crash->solve(*p, *xc), QpStatus::kOptimal) << k;
+    ASSERT_EQ(plain->solve(*p, *xp), QpStatus::kOptimal) << k;
+    if (xc->crash_guess > 0) ++used;
+    const test::KktResiduals r = test::kktResiduals(*p, *xc);
+    worst = std::max(worst, r.max());
+    ASSERT_LE(r.max(), 1e-9) << k;
+    ASSERT_LE((xc->x.head(p->n) - xp->x.head(p->n)).lpNorm<Eigen::Infinity>(),
+              1e-7 * (1.0 + xp->x.head(p->n).lpNorm<Eigen::Infinity>()))
+        << k;
+    ASSERT_EQ(crash->solve(*p, *again), QpStatus::kOptimal);
+    ASSERT_EQ(again->x.head(p->n), xc->x.head(p->n)) << k;
+    ASSERT_EQ(again->iterations, xc->iterations) << k;
+  }
+  EXPECT_GT(used, 1000);  // the path under test is really taken
+  std::printf("crash used in %d of 2000, worst scaled KKT residual %.3g\n", used, worst);
 }
 
 TEST(Qp, WarmStartNeverChangesTheAnswer) {
