@@ -92,7 +92,8 @@ struct QpSettings {
   /// Cold solves (no remembered active set, no equalities): sweeps of a dual coordinate
   /// descent (Hildreth) that guess the active set, which is then set up like a warm start
   /// (one blocked QR, wrong-signed multipliers dropped, the exact dual iteration from
-  /// there). The guess changes the starting point, never the answer. 0 = plain
+  /// there). The guess changes the starting point, never the answer; its adds count as
+  /// iterations, and a guess larger than max_iterations is not used. 0 = plain
   /// Goldfarb-Idnani from the unconstrained minimum.
   int crash_sweeps = 3;
 };

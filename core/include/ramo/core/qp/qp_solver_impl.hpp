@@ -473,6 +473,11 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
     }
   }
   if (!v_.head(n).allFinite()) return 0;
+  // Each added constraint is an active-set change and counts against the iteration cap:
+  // a guess larger than the cap is not used (plain Goldfarb-Idnani then).
+  int cnt = 0;
+  for (int c = 0; c < nc; ++c) cnt += lam_[c] != 0.0 && std::isfinite(lam_[c]) ? 1 : 0;
+  if (cnt > settings.max_iterations) return 0;
   int guess = 0;
   for (int c = 0; c < nc; ++c) {
     const double lam = lam_[c];
@@ -626,6 +631,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     sol.crash_guess = crash(p);
   }
   const bool setup_used = warm_used || sol.crash_guess > 0;
+  iter += sol.crash_guess;  // the crash's adds are active-set changes (the warm re-adds are not)
   solveBlocked(p);
   // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0.
   while (q_ > n_eq_active) {
