@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "ramo/core/qp/qp.hpp"
@@ -260,6 +262,7 @@ TEST(Qp, IterationCapReturnsTheBestIterate) {
   for (int j = 0; j < 4; ++j) addRow(p, {j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0, j == 3 ? 1.0 : 0.0}, -kInf, 1.0);
   S8 s;
   s.settings.warm_start = false;
+  s.settings.crash_sweeps = 0;  // plain Goldfarb-Idnani: one row per iteration
   X8 full;
   ASSERT_EQ(s.solve(p, full), QpStatus::kOptimal);
   EXPECT_EQ(full.iterations, 4);
@@ -285,6 +288,88 @@ TEST(Qp, IterationCapReturnsTheBestIterate) {
   ASSERT_EQ(s.solve(p, x), QpStatus::kOptimal);
   EXPECT_EQ(x.iterations, 0);
   EXPECT_EQ(x.warm_kept, 4);
+}
+
+TEST(Qp, CrashStartNeverChangesTheAnswer) {
+  // Cold solves with the crash guess (default) against plain Goldfarb-Idnani from the
+  // unconstrained minimum, on the controller scene with jumps: same x, same objective,
+  // and the guess is used.
+  using Problem = qp::QpProblem<40, 64>;
+  std::mt19937_64 rng(23);
+  test::ControllerScene scene(rng);
+  auto b = std::make_unique<qp::QpBuilder<40, 64>>();
+  auto p = std::make_unique<Problem>();
+  auto crash = std::make_unique<qp::QpSolver<40, 64>>();
+  auto plain = std::make_unique<qp::QpSolver<40, 64>>();
+  crash->settings.warm_start = plain->settings.warm_start = false;
+  plain->settings.crash_sweeps = 0;
+  crash->settings.max_iterations = plain->settings.max_iterations = 500;
+  qp::QpSolution<40, 64> xc, xp;
+  int crash_iters = 0, plain_iters = 0;
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_TRUE(scene.build(*b, *p));
+    ASSERT_EQ(crash->solve(*p, xc), QpStatus::kOptimal) << k;
+    ASSERT_EQ(plain->solve(*p, xp), QpStatus::kOptimal) << k;
+    EXPECT_GT(xc.crash_guess, 0) << k;
+    EXPECT_EQ(xp.crash_guess, 0) << k;
+    ASSERT_LE((xc.x.head(p->n) - xp.x.head(p->n)).lpNorm<Eigen::Infinity>(), 1e-9) << k;
+    ASSERT_NEAR(xc.objective, xp.objective, 1e-9 * (1.0 + std::abs(xp.objective)));
+    EXPECT_LE(xc.max_violation, crash->settings.feasibility_tol);
+    crash_iters += xc.iterations;
+    plain_iters += xp.iterations;
+    scene.step(rng, k % 50 == 49 ? 0.3 : 2e-3);
+  }
+  // The guess is a starting point, not a guarantee: on this scene (another seed than the
+  // bench's, with jumps) it saves little; both totals stay finite and bounded.
+  EXPECT_LT(crash_iters, 2 * plain_iters);
+  // Bit-for-bit determinism of the crash path.
+  qp::QpSolution<40, 64> again;
+  ASSERT_EQ(crash->solve(*p, again), QpStatus::kOptimal);
+  EXPECT_EQ(again.x.head(p->n), xc.x.head(p->n));
+}
+
+TEST(Qp, CrashStartOnRandomDegenerateProblems) {
+  // The crash path (cold, no equalities) on random controller-like problems with duplicated
+  // and linearly combined rows: optimal, KKT residuals <= 1e-9, the same x as plain
+  // Goldfarb-Idnani, bit-for-bit repeatable.
+  using Problem = qp::QpProblem<64, 128>;
+  auto p = std::make_unique<Problem>();
+  auto crash = std::make_unique<qp::QpSolver<64, 128>>();
+  auto plain = std::make_unique<qp::QpSolver<64, 128>>();
+  crash->settings.warm_start = plain->settings.warm_start = false;
+  crash->settings.max_iterations = plain->settings.max_iterations = 1000;
+  plain->settings.crash_sweeps = 0;
+  auto xc = std::make_unique<qp::QpSolution<64, 128>>();
+  auto xp = std::make_unique<qp::QpSolution<64, 128>>();
+  auto again = std::make_unique<qp::QpSolution<64, 128>>();
+  std::mt19937_64 rng(5150);
+  int used = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    test::RandomQpShape shape;
+    shape.n_dense = std::uniform_int_distribution<int>(12, 40)(rng);
+    shape.n_slack = std::uniform_int_distribution<int>(std::max(0, 20 - shape.n_dense), 20)(rng);
+    shape.m_hard = std::uniform_int_distribution<int>(std::max(20, shape.n_slack + 8), 100)(rng) - shape.n_slack;
+    shape.n_eq = 0;
+    shape.n_duplicate = std::uniform_int_distribution<int>(0, 6)(rng);
+    shape.n_combination = std::uniform_int_distribution<int>(0, 3)(rng);
+    shape.g_scale = std::uniform_real_distribution<double>(0.5, 5.0)(rng);
+    test::randomControllerProblem(*p, shape, rng);
+    ASSERT_EQ(crash->solve(*p, *xc), QpStatus::kOptimal) << k;
+    ASSERT_EQ(plain->solve(*p, *xp), QpStatus::kOptimal) << k;
+    if (xc->crash_guess > 0) ++used;
+    const test::KktResiduals r = test::kktResiduals(*p, *xc);
+    worst = std::max(worst, r.max());
+    ASSERT_LE(r.max(), 1e-9) << k;
+    ASSERT_LE((xc->x.head(p->n) - xp->x.head(p->n)).lpNorm<Eigen::Infinity>(),
+              1e-7 * (1.0 + xp->x.head(p->n).lpNorm<Eigen::Infinity>()))
+        << k;
+    ASSERT_EQ(crash->solve(*p, *again), QpStatus::kOptimal);
+    ASSERT_EQ(again->x.head(p->n), xc->x.head(p->n)) << k;
+    ASSERT_EQ(again->iterations, xc->iterations) << k;
+  }
+  EXPECT_GT(used, 1000);  // the path under test is really taken
+  std::printf("crash used in %d of 2000, worst scaled KKT residual %.3g\n", used, worst);
 }
 
 TEST(Qp, WarmStartNeverChangesTheAnswer) {
