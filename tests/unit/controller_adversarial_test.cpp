@@ -1,0 +1,171 @@
+// Adversarial worst cases of Controller<SuctionDims> (issue 11, tests/support/adversarial.hpp,
+// docs/adversarial.md): for every case, 2000 closed-loop cycles on the kinematic plant with
+// - no crash, every QP within the iteration cap (warm and cold started),
+// - every command either the QP's (optimal, or the cap's feasible iterate) or the flagged
+//   safe stop with its fault bit, never a silent unusable solve,
+// - finite commands within the joint velocity limits, q within the joint limits,
+// - the input really adversarial: lower bounds (measured, with margin) on the distance rows
+//   and on how many of them are active at once,
+// - bit-identical commands from two runs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "../support/adversarial.hpp"
+
+namespace ramo {
+namespace {
+
+namespace adv = test::adversarial;
+
+constexpr int kCycles = 2000;
+
+/// Known controller limitation (docs/adversarial.md): the stoppable velocity bound of
+/// safe_stop.hpp underestimates the Euler-integrated stopping distance by up to
+/// a dt^2 / 8 when v is not a multiple of a dt; in the last cycle before the limit the
+/// acceleration bound then wins ("braking wins") and the joint ends up to a dt^2 / 8
+/// beyond its limit (measured 1.09e-5 rad with a = 6 rad/s^2, dt = 4 ms), where it stays
+/// (it may only move back, and the task pulls it on). The tests allow exactly that much.
+double limitOvershoot() {
+  const auto cfg = test::suctionConfig();
+  return cfg.joint_acceleration.maxCoeff() * cfg.dt * cfg.dt / 8.0 + 1e-12;
+}
+
+/// Lower bounds that prove the case is adversarial (measured values in the comments, one
+/// run of 2000 cycles; the bounds leave ~20 % margin).
+struct Floor {
+  adv::Case kind;
+  int min_distance_rows;          // every cycle
+  int max_active_rows;            // at least this many active in some cycle
+  double mean_active_rows;        // mean over the run
+  int skin_rows;                  // max skin rows
+};
+// crowded: rows 19 every cycle (4 tool + 15 trajectory spheres), active max 17, mean 12.6.
+// grazing: rows 32 (cap) of up to 111 candidates, active max 25, mean 15.2.
+// goal_at_bound: no distance rows (the bound case), checked by its own test below.
+// combined: rows 32 of ~80-99 candidates, active max 31, mean 23.4, 16 skin rows.
+constexpr Floor kFloors[] = {
+    {adv::Case::kCrowded, 19, 14, 10.0, 0},
+    {adv::Case::kGrazing, 32, 20, 12.0, 0},
+    {adv::Case::kGoalAtBound, 0, 0, 0.0, 0},
+    {adv::Case::kCombined, 32, 25, 18.0, 16},
+};
+
+adv::Config loggingConfig() {
+  adv::Config cfg = test::suctionConfig();
+  cfg.record_rows = true;  // activeDistanceRows() reads the row log
+  return cfg;
+}
+
+struct Checked {
+  adv::RunSummary summary;
+  int bad_status = 0;       // unusable status without the fallback or its fault bit
+  int cap_exceeded = 0;     // iterations > cap
+  int fallback_without_fault = 0;
+};
+
+Checked runChecked(adv::Case c, const adv::Options& opt = adv::Options{}) {
+  Checked ck;
+  auto sc = adv::makeScenario(c, loggingConfig(), opt);
+  ck.summary = adv::runScenario(*sc, kCycles, [&](int, const adv::Outputs& out, const adv::CycleFigures&) {
+    if (out.qp_iterations > SuctionDims::kQpIterationCap) ++ck.cap_exceeded;
+    const bool used = out.qp_status == qp::QpStatus::kOptimal ||
+                      (out.qp_status == qp::QpStatus::kIterationLimit && !out.fallback);
+    if (!used) {
+      const bool flagged = out.fallback && (out.faults.has(Fault::kQpIterationLimit) ||
+                                            out.faults.has(Fault::kQpInfeasible) || out.faults.has(Fault::kQpNumerical));
+      if (!flagged) ++ck.bad_status;
+    }
+    if (out.fallback && !out.faults.fallback()) ++ck.fallback_without_fault;
+  });
+  return ck;
+}
+
+class Adversarial : public ::testing::TestWithParam<Floor> {};
+
+void expectSafe(const Checked& ck, const char* what) {
+  const adv::RunSummary& r = ck.summary;
+  EXPECT_EQ(ck.cap_exceeded, 0) << what;
+  EXPECT_LE(r.max_iterations, SuctionDims::kQpIterationCap) << what;
+  EXPECT_EQ(ck.bad_status, 0) << what;
+  EXPECT_EQ(r.non_optimal_unflagged, 0) << what;
+  EXPECT_EQ(ck.fallback_without_fault, 0) << what;
+  EXPECT_TRUE(r.all_finite) << what;
+  EXPECT_LE(r.max_velocity_ratio, 1.0 + 1e-9) << what;
+  EXPECT_GE(r.min_limit_margin, -limitOvershoot()) << what << ": q left its joint limits by more than a dt^2/8";
+}
+
+TEST_P(Adversarial, BoundedSafeAndReallyAdversarial) {
+  const Floor& f = GetParam();
+  const Checked ck = runChecked(f.kind);
+  const adv::RunSummary& r = ck.summary;
+  std::printf("%s: iterations max %d total %ld, distance rows %d..%d of <= %d candidates, active rows max %d mean %.1f, "
+              "skin rows %d, active set max %d, cap hits %d, fallbacks %d, |qd|/limit %.3f, limit margin %.3g rad\n",
+              adv::caseName(f.kind), r.max_iterations, r.total_iterations, r.min_distance_rows, r.max_distance_rows,
+              r.max_candidates, r.max_active_distance_rows, r.mean_active_distance_rows, r.max_skin_rows,
+              r.max_active_constraints, r.iteration_limit_cycles, r.fallback_cycles, r.max_velocity_ratio,
+              r.min_limit_margin);
+  expectSafe(ck, adv::caseName(f.kind));
+  EXPECT_EQ(r.fallback_cycles, 0) << "soft distance and skin rows never make the QP unusable";
+  EXPECT_GE(r.min_distance_rows, f.min_distance_rows);
+  EXPECT_GE(r.max_active_distance_rows, f.max_active_rows);
+  EXPECT_GE(r.mean_active_distance_rows, f.mean_active_rows);
+  EXPECT_GE(r.max_skin_rows, f.skin_rows);
+  if (f.min_distance_rows >= SuctionDims::kMaxDistanceRows) {
+    EXPECT_GT(r.max_candidates, SuctionDims::kMaxDistanceRows) << "the row cap must be what limits the rows";
+  }
+}
+
+TEST_P(Adversarial, ColdStartedQpStaysWithinTheCap) {
+  adv::Options opt;
+  opt.cold_qp = true;
+  const Checked ck = runChecked(GetParam().kind, opt);
+  std::printf("%s cold: iterations max %d total %ld\n", adv::caseName(GetParam().kind), ck.summary.max_iterations,
+              ck.summary.total_iterations);
+  expectSafe(ck, adv::caseName(GetParam().kind));
+  const Checked warm = runChecked(GetParam().kind);
+  EXPECT_GE(ck.summary.total_iterations, warm.summary.total_iterations) << "a cold start is never less work";
+}
+
+TEST_P(Adversarial, TwoRunsAreBitIdentical) {
+  const adv::Case c = GetParam().kind;
+  const adv::RunSummary a = adv::runCase(c, kCycles, loggingConfig());
+  const adv::RunSummary b = adv::runCase(c, kCycles, loggingConfig());
+  EXPECT_EQ(a.command_hash, b.command_hash);
+  EXPECT_EQ(a.total_iterations, b.total_iterations);
+  // record_rows only logs: the commands without it are the same bits.
+  const adv::RunSummary plain = adv::runCase(c, kCycles, test::suctionConfig());
+  EXPECT_EQ(a.command_hash, plain.command_hash);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Adversarial, ::testing::ValuesIn(kFloors),
+                         [](const ::testing::TestParamInfo<Floor>& i) { return std::string(adv::caseName(i.param.kind)); });
+
+TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBounds) {
+  auto sc = adv::makeScenario(adv::Case::kGoalAtBound, loggingConfig());
+  const auto& chain = sc->controller->chain();
+  const auto& b = sc->controller->manifold().bounds;
+  int pressed_joint = 0, am_at_bound = 0, limit_fault = 0;
+  double min_margin = 1e9;
+  adv::Outputs last;
+  const adv::RunSummary r = adv::runScenario(*sc, kCycles, [&](int k, const adv::Outputs& out, const adv::CycleFigures&) {
+    const double margin = sc->inputs.q[0] - chain.lower[0];
+    min_margin = std::min(min_margin, margin);
+    if (k >= 500 && margin < 1e-6) ++pressed_joint;
+    const auto am = out.chi.segment<Controller<SuctionDims>::kAm>(Controller<SuctionDims>::kIdxAm);
+    if (k >= 500 && std::abs(am[0] - b.upper[0]) < 1e-6 && std::abs(am[2] - b.upper[2]) < 1e-6) ++am_at_bound;
+    if (out.faults.has(Fault::kJointLimit)) ++limit_fault;
+    last = out;
+  });
+  expectSafe(Checked{r, 0, 0, 0}, "goal_at_bound");
+  EXPECT_GE(min_margin, -limitOvershoot()) << "the stoppable bounds keep the joint (almost) inside its limit";
+  EXPECT_EQ(pressed_joint, kCycles - 500) << "the base joint stays at its limit once it got there";
+  EXPECT_EQ(am_at_bound, kCycles - 500) << "u and theta_z stay on their upper bounds";
+  EXPECT_GT(last.goal_position_error, 0.2) << "the goal is out of reach behind the joint limit";
+  EXPECT_FALSE(last.fallback);
+  std::printf("goal_at_bound: limit margin %.3g rad, joint-limit fault cycles %d, goal error %.3f m, s %.3f\n", min_margin,
+              limit_fault, last.goal_position_error, last.chi[0]);
+}
+
+}  // namespace
+}  // namespace ramo
