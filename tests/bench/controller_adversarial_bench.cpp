@@ -2,7 +2,7 @@
 // tests/support/adversarial.hpp (issue 11), against the anchor of the same run: the normal
 // 50 000-point bin-scene cycle of bench_controller (BM_ControllerCycles, same warm-up, same
 // mlockall, the row log on in both). Every case: 2000 closed-loop cycles timed one by one (Outputs::timing with a
-// steady clock), warm-started QP as on the target, and once more with the QP cold started
+// thread CPU clock), warm-started QP as on the target, and once more with the QP cold started
 // every cycle (the solver's worst case). Counters: median_us, p99_us, max_us, qp_solve_max_us,
 // qp_iter_max (the cap is SuctionDims::kQpIterationCap = 200), dist_rows_max, active_rows_mean,
 // and ratio_median / ratio_max to the anchor's median / max. Budget: max <= 200 us per
@@ -10,7 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <vector>
 
 #include <sys/mman.h>
@@ -22,9 +22,12 @@ namespace {
 
 namespace adv = ramo::test::adversarial;
 
+// CPU time of this thread (as BM_ControllerCyclesThreadCpu): immune to preemption by the
+// other processes of a shared machine, so its maximum bounds the cycle's own worst case.
 std::int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
 constexpr int kCycles = 2000;
@@ -92,13 +95,15 @@ void adversarialCycles(benchmark::State& st, adv::Case c, bool cold) {
       sc->controller->step(sc->inputs, discarded);
       if (sc->controller->start(sc->start) != ramo::ControllerStatus::kOk) std::abort();
     }
-    std::vector<double> total, solve;
+    std::vector<double> total, solve, dist;
     total.reserve(kCycles);
     solve.reserve(kCycles);
+    dist.reserve(kCycles);
     const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
     const adv::RunSummary r = adv::runScenario(*sc, kCycles, [&](int, const adv::Outputs& out, const adv::CycleFigures&) {
       total.push_back(1e-3 * static_cast<double>(out.timing.total));
       solve.push_back(1e-3 * static_cast<double>(out.timing.qp_solve));
+      dist.push_back(1e-3 * static_cast<double>(out.timing.distances));
     });
     if (locked) munlockall();
     const Times t = summarise(total);
@@ -107,6 +112,8 @@ void adversarialCycles(benchmark::State& st, adv::Case c, bool cold) {
     st.counters["max_us"] = t.max_us;
     st.counters["qp_solve_median_us"] = summarise(solve).median_us;
     st.counters["qp_solve_max_us"] = summarise(solve).max_us;
+    st.counters["distances_median_us"] = summarise(dist).median_us;
+    st.counters["distances_max_us"] = summarise(dist).max_us;
     st.counters["qp_iter_max"] = r.max_iterations;
     st.counters["qp_iter_total"] = static_cast<double>(r.total_iterations);
     st.counters["dist_rows_max"] = r.max_distance_rows;
