@@ -126,6 +126,56 @@ void adversarialCycles(benchmark::State& st, adv::Case c, bool cold) {
   }
 }
 
+// Where crowded's time goes: the 19 hull-sphere queries of one cycle against the tube,
+// one by one (CloudIndex::query, what Controller::collectToolHull/collectTrajectoryHull
+// do) and as one queryBatch (each search seeded with the previous sphere's nearest point).
+struct CrowdedSpheres {
+  std::unique_ptr<adv::Scenario> sc;
+  std::array<ramo::collision::WorldSphere, 19> spheres{};
+  int n = 0;
+};
+const CrowdedSpheres& crowdedSpheres() {
+  static const CrowdedSpheres c = [] {
+    CrowdedSpheres x;
+    x.sc = adv::makeScenario(adv::Case::kCrowded);
+    const auto& cfg = x.sc->controller->config();
+    ramo::ChainData<6> kin;
+    ramo::forwardKinematics(x.sc->controller->chain(), kin, x.sc->inputs.q);
+    for (int i = 0; i < cfg.tool_hull.count; ++i) {
+      const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
+      x.spheres[static_cast<std::size_t>(x.n++)] = {kin.tool * sp.centre, sp.radius};
+    }
+    for (double sh : cfg.instance_s) {
+      ramo::Pose f;
+      x.sc->controller->trajectoryAt(sh, f);
+      for (int i = 0; i < cfg.traj_hull.count; ++i) {
+        const auto& sp = cfg.traj_hull.spheres[static_cast<std::size_t>(i)];
+        x.spheres[static_cast<std::size_t>(x.n++)] = {f * sp.centre, sp.radius};
+      }
+    }
+    return x;
+  }();
+  return c;
+}
+void BM_CrowdedQueriesOneByOne(benchmark::State& st) {
+  const CrowdedSpheres& c = crowdedSpheres();
+  const double reach = c.sc->controller->config().d_th + c.sc->controller->config().influence;
+  ramo::collision::Proximity p;
+  for (auto _ : st) {
+    for (int i = 0; i < c.n; ++i) benchmark::DoNotOptimize(c.sc->cloud->query(c.spheres[static_cast<std::size_t>(i)], reach, p));
+  }
+  st.counters["spheres"] = c.n;
+}
+void BM_CrowdedQueriesBatch(benchmark::State& st) {
+  const CrowdedSpheres& c = crowdedSpheres();
+  const double reach = c.sc->controller->config().d_th + c.sc->controller->config().influence;
+  std::array<ramo::collision::Proximity, 19> p;
+  for (auto _ : st) benchmark::DoNotOptimize(c.sc->cloud->queryBatch(c.spheres.data(), c.n, reach, p.data()));
+  st.counters["spheres"] = c.n;
+}
+BENCHMARK(BM_CrowdedQueriesOneByOne)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CrowdedQueriesBatch)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_Anchor)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(adversarialCycles, crowded, adv::Case::kCrowded, false)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(adversarialCycles, grazing, adv::Case::kGrazing, false)->Iterations(1)->Unit(benchmark::kMillisecond);

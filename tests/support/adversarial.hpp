@@ -35,6 +35,7 @@
 #include <cstring>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "controller_fixture.hpp"
