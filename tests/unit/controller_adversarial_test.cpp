@@ -117,6 +117,11 @@ TEST_P(Adversarial, BoundedSafeAndReallyAdversarial) {
 }
 
 TEST_P(Adversarial, ColdStartedQpStaysWithinTheCap) {
+#if defined(__aarch64__)
+  // Under qemu-aarch64 the whole file takes ~7 minutes; this property is shown on the host
+  // builds (release, asan) and the warm-started case above still runs here.
+  GTEST_SKIP() << "host-only under emulation (qemu time); runs in the x86-64 builds";
+#endif
   adv::Options opt;
   opt.cold_qp = true;
   const Checked ck = runChecked(GetParam().kind, opt);
@@ -126,6 +131,11 @@ TEST_P(Adversarial, ColdStartedQpStaysWithinTheCap) {
 }
 
 TEST_P(Adversarial, TwoRunsAreBitIdentical) {
+#if defined(__aarch64__)
+  // Under qemu-aarch64 the whole file takes ~7 minutes; this property is shown on the host
+  // builds (release, asan) and the warm-started case above still runs here.
+  GTEST_SKIP() << "host-only under emulation (qemu time); runs in the x86-64 builds";
+#endif
   const adv::Case c = GetParam().kind;
   // The second run without the row log: equal bits prove the run deterministic and the
   // log a pure observer (two runs under qemu cost minutes, so not three).
