@@ -305,6 +305,7 @@ hal::SendResult CaptureBus::send(const hal::CanFrame& frame) {
   if (n_ < kCapacity) {
     frames_[n_++] = frame;
   } else {
+    ++dropped_;
     ++overflow_;
   }
   return r;
@@ -354,6 +355,7 @@ void CommandStream::addCycle(std::uint64_t cycle, const char* state, std::uint64
   text_.append(b, static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < buses.size(); ++i) {
     for (std::size_t k = 0; k < buses[i]->size(); ++k) appendFrame(text_, interfaces[i], buses[i]->frame(k));
+    if (buses[i]->dropped() != 0u) text_ += " " + interfaces[i] + ":dropped=" + std::to_string(buses[i]->dropped());
     buses[i]->clear();
   }
   text_ += '\n';
@@ -687,11 +689,6 @@ std::uint64_t SessionReplay<D>::run() {
     cycle();
   }
   return cycle_;
-}
-
-template <class D>
-std::size_t SessionReplay<D>::malformedBusLines() const {
-  return replay_.empty() ? 0 : replay_.front()->malformedLines();
 }
 
 template class SessionReplay<SuctionDims>;

@@ -244,7 +244,10 @@ TEST(CommandStreams, CaptureBusKeepsTheSentFramesOfOneCycle) {
   std::vector<firmware::CaptureBus*> buses{&cap};
   s.addCycle(7, "ready", 0x1234, buses, {"can0"});
   EXPECT_EQ(cap.size(), 0u);
+  EXPECT_EQ(cap.dropped(), 0u);
   EXPECT_EQ(s.text().substr(0, 40), "7 ready 0000000000001234 can0:203#000000");
+  // The frames beyond the capacity are not lost silently: the line says how many.
+  EXPECT_NE(s.text().find(" can0:dropped=3\n"), std::string::npos);
 }
 
 /// Records the times it is advanced to.

@@ -123,7 +123,9 @@ void roundToFloat(Vec3* points, std::size_t n);
 // ---- command streams (the golden) ----------------------------------------------------------
 
 /// A CanBus decorator that keeps the frames sent through it since the last take()
-/// (fixed capacity, allocation-free; frames beyond it are counted in overflow()).
+/// (fixed capacity, allocation-free; frames beyond it are counted in overflow() and
+/// dropped(), and CommandStream writes that count into the cycle's line, so a golden
+/// never silently loses frames).
 class CaptureBus final : public hal::CanBus {
  public:
   static constexpr std::size_t kCapacity = 64;
@@ -136,14 +138,19 @@ class CaptureBus final : public hal::CanBus {
   void advanceTo(std::int64_t time_us) override { inner_.advanceTo(time_us); }
   [[nodiscard]] std::size_t size() const { return n_; }
   [[nodiscard]] const hal::CanFrame& frame(std::size_t i) const { return frames_[i]; }
-  void clear() { n_ = 0; }
+  void clear() {
+    n_ = 0;
+    dropped_ = 0;
+  }
+  /// Frames not kept since the last clear(), and in all.
+  [[nodiscard]] std::uint64_t dropped() const { return dropped_; }
   [[nodiscard]] std::uint64_t overflow() const { return overflow_; }
 
  private:
   hal::CanBus& inner_;
   std::array<hal::CanFrame, kCapacity> frames_{};
   std::size_t n_ = 0;
-  std::uint64_t overflow_ = 0;
+  std::uint64_t dropped_ = 0, overflow_ = 0;
 };
 
 /// FNV-1a 64 over the bits of the application's position targets, target velocities and
@@ -152,7 +159,8 @@ template <class D>
 [[nodiscard]] std::uint64_t commandHash(const Application<D>& app);
 
 /// The command stream: one text line per cycle,
-///   `<cycle> <state> <hash16> <iface>:<ID>#<DATA> ...` (every frame the firmware sent).
+///   `<cycle> <state> <hash16> <iface>:<ID>#<DATA> ...` (every frame the firmware sent;
+///   `<iface>:dropped=N` when more than CaptureBus::kCapacity were sent on a bus).
 class CommandStream {
  public:
   /// Appends the line of one cycle from the frames captured on `buses` (clears them).
@@ -297,8 +305,6 @@ class SessionReplay {
   [[nodiscard]] const CommandStream& commands() const { return stream_; }
   [[nodiscard]] std::uint64_t cyclesRun() const { return cycle_; }
   [[nodiscard]] const SessionManifest& manifest() const { return manifest_; }
-  /// Malformed lines in the bus log (each replay bus parses the whole log).
-  [[nodiscard]] std::size_t malformedBusLines() const;
   [[nodiscard]] std::size_t perceptionRecords() const { return perception_.size(); }
   /// QP work over the cycles run (deterministic counters for regression baselines).
   [[nodiscard]] std::uint64_t qpIterationsTotal() const { return qp_iterations_total_; }
