@@ -44,6 +44,7 @@ TEST(QpProperty, KktResidualsOnTenThousandControllerLikeProblems) {
   double worst = 0.0;
   double worst_diff = 0.0;
   long total_iter = 0;
+  int explicit_j = 0;  // solves that formed J = L^-T Q explicitly (the op list's fallback)
   constexpr int kProblems = 10000;
   for (int k = 0; k < kProblems; ++k) {
     const test::RandomQpShape shape = randomShape(rng);
@@ -57,19 +58,30 @@ TEST(QpProperty, KktResidualsOnTenThousandControllerLikeProblems) {
     ASSERT_EQ(stc, qp::QpStatus::kOptimal) << "problem " << k;
     ++optimal;
     total_iter += sc->iterations;
+    explicit_j += (s->explicit_j ? 1 : 0) + (sc->explicit_j ? 1 : 0);
     const test::KktResiduals r = test::kktResiduals(*p, *s);
     worst = std::max(worst, r.max());
     ASSERT_LE(r.max(), 1e-9) << "problem " << k << " st " << r.stationarity << " pr " << r.primal << " du " << r.dual
                              << " co " << r.complementarity;
+    const test::KktResiduals rc = test::kktResiduals(*p, *sc);
+    worst = std::max(worst, rc.max());
+    ASSERT_LE(rc.max(), 1e-9) << "cold problem " << k << " st " << rc.stationarity << " pr " << rc.primal << " du "
+                              << rc.dual << " co " << rc.complementarity;
     const double diff = (s->x.head(p->n) - sc->x.head(p->n)).lpNorm<Eigen::Infinity>() /
                         (1.0 + sc->x.head(p->n).lpNorm<Eigen::Infinity>());
     worst_diff = std::max(worst_diff, diff);
     ASSERT_LE(diff, 1e-7) << "problem " << k;
   }
   EXPECT_EQ(optimal, kProblems);
+  // Both representations of J are exercised: the implicit op list (most solves) and the
+  // explicit J it falls back to when the list grows past its cost or capacity.
+  EXPECT_GT(explicit_j, 0);
+  EXPECT_LT(explicit_j, 2 * kProblems);
   RecordProperty("worst_kkt", std::to_string(worst));
-  std::printf("worst scaled KKT residual %.3g, worst warm/cold difference %.3g, mean cold iterations %.1f\n", worst,
-              worst_diff, static_cast<double>(total_iter) / kProblems);
+  std::printf(
+      "worst scaled KKT residual %.3g, worst warm/cold difference %.3g, mean cold iterations %.1f, explicit J in %d "
+      "of %d solves\n",
+      worst, worst_diff, static_cast<double>(total_iter) / kProblems, explicit_j, 2 * kProblems);
 }
 
 }  // namespace

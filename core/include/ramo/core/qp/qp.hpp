@@ -110,6 +110,7 @@ struct QpSolution {
   int active = 0;                    ///< size of the final active set
   int warm_kept = 0;                 ///< constraints of the previous active set (or the crash guess) re-added and kept
   int crash_guess = 0;               ///< cold solves: size of the crash guess (0: no crash, see QpSettings)
+  bool explicit_j = false;           ///< J = L^-T Q was formed explicitly in this solve (the op list grew past its cost or capacity)
   bool feasible = false;             ///< x satisfies bounds and rows within feasibility_tol
   double max_violation = 0.0;        ///< max scaled violation at x (see QpSettings)
 };
@@ -119,14 +120,15 @@ struct QpSolution {
 ///
 /// solve(): Cholesky H = L L' once (only the dense block when `dense` is set), then adds
 /// the most violated constraint each iteration, with a Householder reflection and a new
-/// column of the triangular R when a constraint enters and Givens rotations of J = L^-T Q
-/// and R when one leaves (never refactorised). Warm start: the previous active set is
-/// re-added first (dependent ones skipped) as a Householder QR of L^-1 N, the
-/// equality-constrained point and its multipliers are computed from L and the reflections,
-/// constraints with negative multipliers are dropped one by one, and the ordinary dual
-/// iteration continues from that dual-feasible point. J itself is formed only at the first
-/// drop (at once for a cold start), so a warm solve that keeps its active set never
-/// builds it.
+/// column of the triangular R when a constraint enters and Givens rotations of R when one
+/// leaves (never refactorised). The orthogonal factor of J = L^-T Q is kept implicit, as
+/// the ordered list of those reflections and rotations (applied to vectors with L), and
+/// J is formed explicitly only when that list has grown more expensive to apply than a
+/// dense J (or its fixed capacity is full). Warm start: the previous active set is
+/// re-added first (dependent ones skipped), the equality-constrained point and its
+/// multipliers are computed, constraints with negative multipliers are dropped one by one,
+/// and the ordinary dual iteration continues from that dual-feasible point. Cold start:
+/// the same from a crash guess of the active set (QpSettings::crash_sweeps).
 template <int NMax, int MMax>
 class QpSolver {
  public:
@@ -159,7 +161,22 @@ class QpSolver {
   bool factor(const Problem& p);                           // H = L L' (dense block + diagonal tail)
   void forwardSolve(VecN& y, int first) const;             // y = L^-1 y (y zero above `first`)
   void backSolve(VecN& y) const;                           // y = L^-T y
-  void reflect(int k, VecN& v) const;                      // v = H_k v (k-th stored reflection)
+  void solveRt(VecN& y) const;                             // y(0:q) = R^-T y(0:q)
+  void solveR(VecN& y) const;                              // y(0:q) = R^-1 y(0:q)
+  // The implicit orthogonal factor: J = L^-T Op_0 Op_1 ... Op_{T-1} (see Op).
+  struct Op {
+    double a = 0.0;       // reflection: tau; rotation: c
+    double b = 0.0;       // rotation: s
+    std::int16_t k = 0;   // first coordinate touched (reflection: k..n-1; rotation: k, k+1)
+    std::int16_t slot = -1;  // reflection: column of P_ holding w(k+1..n-1); -1: a rotation
+    std::int8_t flip = 1;    // reflection: -1 negates coordinate k after it (R(k, k) > 0)
+  };
+  static constexpr int kReflMax = 2 * NMax;             // reflections kept implicit per solve
+  static constexpr int kOpMax = kReflMax + 4 * NMax;    // reflections + rotations
+  static constexpr double kOpCostFactor = 3.0;          // J formed when op_cost_ > this * n^2
+  void applyQt(VecN& v) const;                             // v = Q' v (ops in order, transposed)
+  void applyQ(VecN& v) const;                              // v = Q v (ops in reverse order)
+  void pushRotation(int k, double c, double s);            // a drop's rotation: J <- J G
   void lnormal(const Problem& p, int c, int sign);         // d_ = L^-1 n_c (no J needed)
   bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
   void prepareBlocked();                                   // d_ = L^-1 n -> J' n (J not formed)
@@ -167,8 +184,11 @@ class QpSolver {
   bool tailReflection(double& tau, double& beta);          // reflection of d_'s tail; false if dependent
   void appendActive(int c, std::int8_t kind, double r_qq); // R column from d_, constraint c active
   void primalBlocked();                                    // z_ = J2 J2' n from d_ = J' n
-  void solveBlocked(const Problem& p);                     // x_, u_ from L, the reflections, R
-  void materializeJ();                                     // J = L^-T Q (Q = stored reflections)
+  void solveBlocked(const Problem& p);                     // gw_, x_, u_ from L, the op list, R
+  void blockedMultipliers(const Problem& p);               // r_, u_ from R and gw_ = J' g
+  void blockedPrimal();                                    // x_ from r_ and gw_
+  void materializeJ();                                     // J = L^-T Q (Q = the op list)
+  void maybeMaterializeJ();                                // ... when the op list costs more than J
   void computeNormal(const Problem& p, int c, int sign);  // d_ = J' n_c
   [[nodiscard]] double slack(const Problem& p, int c, int sign) const;
   [[nodiscard]] double rhs(const Problem& p, int c, int sign) const;
@@ -180,24 +200,34 @@ class QpSolver {
   void finish(const Problem& p, Solution& sol, const VecN& x);
   void remember();
 
-  MatN L_, J_, R_, W_;  // W_: Householder vectors of the set-up QR (column k below the diagonal)
-  VecN x_, d_, z_, r_, u_, w_, best_x_, tau_;
+  MatN L_, J_, R_;
+  Eigen::Matrix<double, NMax, kReflMax> P_;  // reflection vectors of the op list (column = slot)
+  std::array<Op, static_cast<std::size_t>(kOpMax)> ops_{};
+  VecN x_, d_, z_, r_, u_, w_, best_x_, gw_;
   VecM ax_, row_norm_;
   Eigen::Matrix<int, MMax, 1> row_tail_;             // slack-column structure of row i (see solve)
   Eigen::Matrix<int, NMax, 1> active_;               // constraint ids (bound j -> j, row i -> n + i)
   Eigen::Matrix<std::int8_t, kCMax, 1> state_;     // kInactive / kLower / kUpper / kEquality
-  Eigen::Matrix<std::int8_t, NMax, 1> flip_;       // sign making R(k,k) > 0 for the set-up QR
   Eigen::Matrix<int, NMax, 1> warm_id_;              // remembered: bound j -> j, row i -> NMax + i
   Eigen::Matrix<std::int8_t, NMax, 1> warm_sign_;
+  Eigen::Matrix<int, NMax, 1> keep_id_;            // crash set-up: survivors of the drops
+  Eigen::Matrix<std::int8_t, NMax, 1> keep_kind_;
   // Crash (cold start): L^-1 n_c of every constraint, first row-major (forward
   // substitution over all constraints at once), then one contiguous column per constraint.
   Eigen::Matrix<double, NMax, kCMax, (kCMax > 1 ? Eigen::RowMajor : Eigen::ColMajor)> dr_;
   Eigen::Matrix<double, NMax, kCMax> dc_;
   Eigen::Matrix<double, kCMax, 1> lam_, dn2_;  // crash multipliers, |L^-1 n_c|^2
+  Eigen::Matrix<int, kCMax, 1> order_;          // crash: the guess, most confident first
+  Eigen::Matrix<double, kCMax, 1> order_key_;
+  Eigen::Matrix<int, 3, kCMax> cpat_;           // crash: non-zeros of column c: [lo, hi) and entry t
   VecN v_;                                      // crash point in whitened coordinates L' x
   int warm_count_ = 0;
   int n_ = 0, m_ = 0, q_ = 0, nd_ = 0;
-  bool j_ready_ = false;  // J_ holds L^-T Q for the current active set
+  int n_ops_ = 0, n_refl_ = 0;  // op list length, reflections in it
+  double op_cost_ = 0.0;        // multiply-adds to apply the op list to one vector
+  bool track_gw_ = false;  // rotations of a drop also turn gw_ (set-up drops)
+  bool defer_q_ = false;   // rotations of a drop leave Q alone (crash set-up; rebuilt after)
+  bool j_ready_ = false;  // J_ holds L^-T Q for the current active set (the op list is then unused)
   double d_norm_ = 0.0;
 };
 

@@ -17,6 +17,16 @@
 
 namespace ramo::qp {
 
+namespace detail {
+// sum_{i in [from, to)} a_i b_i with Eigen's packet reduction (a plain loop stays scalar:
+// GCC does not reassociate a floating-point sum).
+inline double dotTail(const double* a, const double* b, int from, int to) {
+  if (to <= from) return 0.0;
+  using Map = Eigen::Map<const Eigen::VectorXd>;
+  return Map(a + from, to - from).dot(Map(b + from, to - from));
+}
+}  // namespace detail
+
 template <int NMax, int MMax>
 bool QpSolver<NMax, MMax>::factor(const Problem& p) {
   const int n = n_;
@@ -65,6 +75,31 @@ void QpSolver<NMax, MMax>::forwardSolve(VecN& y, int first) const {
 }
 
 template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::solveRt(VecN& y) const {
+  // y(0:q) = R^-T y: row k of R' is column k of R (contiguous): a dot per entry.
+  const int q = q_;
+  double* __restrict yd = y.data();
+  for (int k = 0; k < q; ++k) {
+    const double* __restrict rc = R_.data() + static_cast<std::ptrdiff_t>(k) * NMax;
+    yd[k] = (yd[k] - detail::dotTail(rc, yd, 0, k)) / rc[k];
+  }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::solveR(VecN& y) const {
+  // y(0:q) = R^-1 y: column-oriented back substitution (contiguous axpys).
+  const int q = q_;
+  double* __restrict yd = y.data();
+  for (int k = q - 1; k >= 0; --k) {
+    const double* __restrict rc = R_.data() + static_cast<std::ptrdiff_t>(k) * NMax;
+    const double yk = yd[k] / rc[k];
+    yd[k] = yk;
+    if (yk == 0.0) continue;
+    for (int i = 0; i < k; ++i) yd[i] -= yk * rc[i];
+  }
+}
+
+template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::backSolve(VecN& y) const {
   const int n = n_;
   const int nd = nd_;
@@ -77,17 +112,95 @@ void QpSolver<NMax, MMax>::backSolve(VecN& y) const {
 }
 
 template <int NMax, int MMax>
-void QpSolver<NMax, MMax>::reflect(int k, VecN& v) const {
-  // H_k = I - tau_k w w', w = [0 (k); 1; W_(k+1:n, k)].
-  const double tau = tau_[k];
-  if (tau == 0.0) return;
-  const int rest = n_ - k - 1;
-  const double s = v[k] + W_.col(k).segment(k + 1, rest).dot(v.segment(k + 1, rest));
-  const double ts = tau * s;
-  v[k] -= ts;
-  double* __restrict vd = v.data() + k + 1;
-  const double* __restrict wd = W_.data() + static_cast<std::ptrdiff_t>(k) * NMax + k + 1;
-  for (int i = 0; i < rest; ++i) vd[i] -= ts * wd[i];
+void QpSolver<NMax, MMax>::applyQt(VecN& v) const {
+  // t = Q' v with Q = Op_0 ... Op_{T-1}: each op transposed, in order. A reflection
+  // H = I - tau w w' (w = [0 (k); 1; P_(k+1.., slot)]) is its own transpose; a rotation G
+  // on coordinates (k, k+1) gives t_k' = c t_k - s t_k+1, t_k+1' = s t_k + c t_k+1.
+  const int n = n_;
+  double* __restrict vd = v.data();
+  for (int o = 0; o < n_ops_; ++o) {
+    const Op& op = ops_[static_cast<std::size_t>(o)];
+    const int k = op.k;
+    if (op.slot >= 0) {
+      const double tau = op.a;
+      if (tau != 0.0) {
+        const double* __restrict wd = P_.data() + static_cast<std::ptrdiff_t>(op.slot) * NMax;
+        const double ts = tau * (vd[k] + detail::dotTail(wd, vd, k + 1, n));
+        vd[k] -= ts;
+        for (int i = k + 1; i < n; ++i) vd[i] -= ts * wd[i];
+      }
+      if (op.flip < 0) vd[k] = -vd[k];
+    } else {
+      const double c = op.a;
+      const double sn = op.b;
+      const double t0 = vd[k];
+      const double t1 = vd[k + 1];
+      vd[k] = c * t0 - sn * t1;
+      vd[k + 1] = sn * t0 + c * t1;
+    }
+  }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::applyQ(VecN& v) const {
+  // y = Q v: the ops in reverse order, not transposed (a flip before its reflection).
+  const int n = n_;
+  double* __restrict vd = v.data();
+  for (int o = n_ops_ - 1; o >= 0; --o) {
+    const Op& op = ops_[static_cast<std::size_t>(o)];
+    const int k = op.k;
+    if (op.slot >= 0) {
+      if (op.flip < 0) vd[k] = -vd[k];
+      const double tau = op.a;
+      if (tau == 0.0) continue;
+      const double* __restrict wd = P_.data() + static_cast<std::ptrdiff_t>(op.slot) * NMax;
+        const double ts = tau * (vd[k] + detail::dotTail(wd, vd, k + 1, n));
+      vd[k] -= ts;
+      for (int i = k + 1; i < n; ++i) vd[i] -= ts * wd[i];
+    } else {
+      const double c = op.a;
+      const double sn = op.b;
+      const double y0 = vd[k];
+      const double y1 = vd[k + 1];
+      vd[k] = c * y0 + sn * y1;
+      vd[k + 1] = -sn * y0 + c * y1;
+    }
+  }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::pushRotation(int k, double c, double sn) {
+  // J <- J G on columns (k, k+1): J(:, k) <- c J(:, k) - s J(:, k+1), J(:, k+1) <- s J(:, k)
+  // + c J(:, k+1). Explicit J: applied at once; implicit: appended to the op list (J is
+  // formed first when the list is full).
+  if (track_gw_) {
+    // gw_ = J' g follows J (the set-up drops need only the multipliers).
+    const double g0 = gw_[k];
+    const double g1 = gw_[k + 1];
+    gw_[k] = c * g0 - sn * g1;
+    gw_[k + 1] = sn * g0 + c * g1;
+  }
+  if (defer_q_) return;  // the crash's set-up drops: Q is rebuilt afterwards (see solve)
+  if (!j_ready_ && n_ops_ >= kOpMax) materializeJ();
+  if (j_ready_) {
+    const int n = n_;
+    double* __restrict a = J_.data() + static_cast<std::ptrdiff_t>(k) * NMax;
+    double* __restrict b = a + NMax;
+    for (int i = 0; i < n; ++i) {
+      const double ja = a[i];
+      const double jb = b[i];
+      a[i] = c * ja - sn * jb;
+      b[i] = sn * ja + c * jb;
+    }
+    return;
+  }
+  Op& op = ops_[static_cast<std::size_t>(n_ops_++)];
+  op.a = c;
+  op.b = sn;
+  op.k = static_cast<std::int16_t>(k);
+  op.slot = -1;
+  op.flip = 1;
+  op_cost_ += 3.0;
 }
 
 template <int NMax, int MMax>
@@ -115,27 +228,35 @@ void QpSolver<NMax, MMax>::lnormal(const Problem& p, int c, int sign) {
 
 template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::prepareBlocked() {
-  // d_ = L^-1 n on entry; on exit d_ = J' n with J = L^-T Q S (what computeNormal gives
-  // once J is formed): the q stored reflections, then the signs of R's diagonal.
-  const int q = q_;
+  // d_ = L^-1 n on entry; on exit d_ = J' n with J = L^-T Q (what computeNormal gives
+  // once J is formed): the op list applied, transposed.
   d_norm_ = d_.head(n_).norm();
-  for (int k = 0; k < q; ++k) reflect(k, d_);
-  for (int k = 0; k < q; ++k)
-    if (flip_[k] < 0) d_[k] = -d_[k];
+  applyQt(d_);
 }
 
 template <int NMax, int MMax>
 bool QpSolver<NMax, MMax>::commitBlocked(int c, std::int8_t kind) {
   // d_ = J' n (prepareBlocked): a new reflection of the tail and a new column of R, as
-  // addActive does to an explicit J (J' N = [R; 0] with J = L^-T Q S).
+  // addActive does to an explicit J (J' N = [R; 0] with J = L^-T Q). With the op list
+  // full, J is formed and the add done on it (d_ is the same J' n either way).
+  if (n_refl_ >= kReflMax || n_ops_ >= kOpMax) {
+    materializeJ();
+    return addActive(c, kind);
+  }
   const int q = q_;
   const int rest = n_ - q;
   double tau = 0.0;
   double beta = 0.0;
   if (!tailReflection(tau, beta)) return false;
-  if (rest > 1) W_.col(q).segment(q + 1, rest - 1) = d_.segment(q + 1, rest - 1);
-  tau_[q] = tau;
-  flip_[q] = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+  const int slot = n_refl_++;
+  if (rest > 1) P_.col(slot).segment(q + 1, rest - 1) = d_.segment(q + 1, rest - 1);
+  Op& op = ops_[static_cast<std::size_t>(n_ops_++)];
+  op.a = rest > 1 ? tau : 0.0;
+  op.b = 0.0;
+  op.k = static_cast<std::int16_t>(q);
+  op.slot = static_cast<std::int16_t>(slot);
+  op.flip = beta < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+  op_cost_ += 2.0 * rest;
   appendActive(c, kind, std::abs(beta));
   return true;
 }
@@ -186,34 +307,46 @@ void QpSolver<NMax, MMax>::primalBlocked() {
   const int q = q_;
   z_.head(q).setZero();
   z_.segment(q, n - q) = d_.segment(q, n - q);
-  for (int k = q - 1; k >= 0; --k) reflect(k, z_);
+  applyQ(z_);
   backSolve(z_);
 }
 
 template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::solveBlocked(const Problem& p) {
-  // solveActiveSet with J = L^-T Q S applied as products (S = diag(flip_)).
-  const int n = n_;
+  // solveActiveSet with J = L^-T Q applied as products (the op list): gw_ = J' g, then
+  // the multipliers and the point.
+  gw_.head(n_) = p.g.head(n_);
+  forwardSolve(gw_, 0);
+  applyQt(gw_);
+  blockedMultipliers(p);
+  blockedPrimal();
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::blockedMultipliers(const Problem& p) {
+  // r = R^-T b (the active constraints hold), u = R^-1 (r + J1' g), from gw_ = J' g.
   const int q = q_;
-  w_.head(n) = p.g.head(n);
-  forwardSolve(w_, 0);
-  for (int k = 0; k < q; ++k) reflect(k, w_);
-  for (int k = 0; k < q; ++k)
-    if (flip_[k] < 0) w_[k] = -w_[k];
   for (int k = 0; k < q; ++k) {
     const int c = active_[k];
     const int s = state_[c] == kUpper ? -1 : 1;
     r_[k] = rhs(p, c, s);
   }
-  if (q > 0) R_.topLeftCorner(q, q).transpose().template triangularView<Eigen::Lower>().solveInPlace(r_.head(q));
-  for (int k = 0; k < q; ++k) x_[k] = flip_[k] < 0 ? -r_[k] : r_[k];
-  x_.segment(q, n - q) = -w_.segment(q, n - q);
-  for (int k = q - 1; k >= 0; --k) reflect(k, x_);
-  backSolve(x_);
   if (q > 0) {
-    u_.head(q) = r_.head(q) + w_.head(q);
-    R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+    solveRt(r_);
+    u_.head(q) = r_.head(q) + gw_.head(q);
+    solveR(u_);
   }
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::blockedPrimal() {
+  // x = J [r; -J2' g] = L^-T Q [r; -gw_2] (r from blockedMultipliers).
+  const int n = n_;
+  const int q = q_;
+  x_.head(q) = r_.head(q);
+  x_.segment(q, n - q) = -gw_.segment(q, n - q);
+  applyQ(x_);
+  backSolve(x_);
 }
 
 template <int NMax, int MMax>
@@ -231,14 +364,27 @@ void QpSolver<NMax, MMax>::materializeJ() {
     }
   }
   for (int k = nd; k < n; ++k) J_(k, k) = 1.0 / L_(k, k);
-  // J = J0 H_0 ... H_{q-1} S.
-  for (int k = 0; k < q_; ++k) {
+  // J = J0 Op_0 ... Op_{T-1}.
+  j_ready_ = true;  // pushRotation below applies to J_
+  for (int o = 0; o < n_ops_; ++o) {
+    const Op& op = ops_[static_cast<std::size_t>(o)];
+    const int k = op.k;
+    if (op.slot < 0) {
+      pushRotation(k, op.a, op.b);
+      continue;
+    }
     const int rest = n - k;
-    if (tau_[k] != 0.0 && rest > 1)
-      J_.block(0, k, n, rest).applyHouseholderOnTheRight(W_.col(k).segment(k + 1, rest - 1), tau_[k], w_.data());
-    if (flip_[k] < 0) J_.col(k).head(n) = -J_.col(k).head(n);
+    if (op.a != 0.0 && rest > 1)
+      J_.block(0, k, n, rest).applyHouseholderOnTheRight(P_.col(op.slot).segment(k + 1, rest - 1), op.a, w_.data());
+    if (op.flip < 0) J_.col(k).head(n) = -J_.col(k).head(n);
   }
-  j_ready_ = true;
+}
+
+template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::maybeMaterializeJ() {
+  // Applying the op list to a vector costs op_cost_ multiply-adds, a product with the
+  // explicit J about n * n: past that (the list grows with every add and drop), form J.
+  if (!j_ready_ && op_cost_ > kOpCostFactor * n_ * n_) materializeJ();
 }
 
 template <int NMax, int MMax>
@@ -292,7 +438,6 @@ bool QpSolver<NMax, MMax>::addActive(int c, std::int8_t kind) {
 
 template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::dropActive(int pos) {
-  const int n = n_;
   const int q = q_;
   state_[active_[pos]] = kInactive;
   for (int k = pos; k < q - 1; ++k) {
@@ -300,16 +445,24 @@ void QpSolver<NMax, MMax>::dropActive(int pos) {
     active_[k] = active_[k + 1];
     u_[k] = u_[k + 1];
   }
-  // R is now upper Hessenberg from column pos on; Givens rotations restore it and are
-  // applied to the matching columns of J (J' N stays [R; 0]).
+  // R is now upper Hessenberg from column pos on; Givens rotations restore it and go to
+  // the matching columns of J, explicit or as ops (J' N stays [R; 0]).
   for (int k = pos; k < q - 1; ++k) {
-    Eigen::JacobiRotation<double> G;
-    double rkk = 0.0;
-    G.makeGivens(R_(k, k), R_(k + 1, k), &rkk);
-    R_(k, k) = rkk;
+    // G zeroes R(k+1, k): rows (k, k+1) of R <- (c r_k - s r_k+1, s r_k + c r_k+1).
+    const double a = R_(k, k);
+    const double b = R_(k + 1, k);
+    const double h = std::hypot(a, b);
+    const double c = h > 0.0 ? a / h : 1.0;
+    const double sn = h > 0.0 ? -b / h : 0.0;
+    R_(k, k) = h;
     R_(k + 1, k) = 0.0;
-    if (q - 2 - k > 0) R_.block(0, k + 1, q, q - 2 - k).applyOnTheLeft(k, k + 1, G.adjoint());
-    J_.topLeftCorner(n, n).applyOnTheRight(k, k + 1, G);
+    for (int j = k + 1; j < q - 1; ++j) {
+      const double r0 = R_(k, j);
+      const double r1 = R_(k + 1, j);
+      R_(k, j) = c * r0 - sn * r1;
+      R_(k + 1, j) = sn * r0 + c * r1;
+    }
+    pushRotation(k, c, sn);
   }
   --q_;
 }
@@ -326,13 +479,13 @@ void QpSolver<NMax, MMax>::solveActiveSet(const Problem& p) {
     const int s = state_[c] == kUpper ? -1 : 1;
     r_[k] = rhs(p, c, s);
   }
-  if (q > 0) R_.topLeftCorner(q, q).transpose().template triangularView<Eigen::Lower>().solveInPlace(r_.head(q));
+  if (q > 0) solveRt(r_);
   z_.head(q) = r_.head(q);
   z_.segment(q, n - q) = -w_.segment(q, n - q);
   x_.head(n).noalias() = J_.topLeftCorner(n, n) * z_.head(n);
   if (q > 0) {
     u_.head(q) = r_.head(q) + w_.head(q);
-    R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+    solveR(u_);
   }
 }
 
@@ -424,18 +577,22 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
   const int nd = nd_;
   const int nc = n + m;
   // dr_ = L^-1 [I, A'] by row-oriented forward substitution (contiguous rows of length nc).
+  // The bound columns L^-1 e_c are zero above row c (and below nd for c < nd, since L is
+  // block diagonal), so row j updates only the bound columns c <= j and the row columns.
   dr_.topLeftCorner(n, nc).setZero();
   for (int j = 0; j < n; ++j) dr_(j, j) = 1.0;
   if (m > 0) dr_.block(0, n, n, m) = p.A.topLeftCorner(m, n).transpose();
   for (int j = 0; j < nd; ++j) {
     double* __restrict rj = dr_.data() + static_cast<std::ptrdiff_t>(j) * kCMax;
     const double inv = 1.0 / L_(j, j);
-    for (int c = 0; c < nc; ++c) rj[c] *= inv;
+    for (int c = 0; c <= j; ++c) rj[c] *= inv;
+    for (int c = n; c < nc; ++c) rj[c] *= inv;
     for (int i = j + 1; i < nd; ++i) {
       const double lij = L_(i, j);
       if (lij == 0.0) continue;
       double* __restrict ri = dr_.data() + static_cast<std::ptrdiff_t>(i) * kCMax;
-      for (int c = 0; c < nc; ++c) ri[c] -= lij * rj[c];
+      for (int c = 0; c <= j; ++c) ri[c] -= lij * rj[c];
+      for (int c = n; c < nc; ++c) ri[c] -= lij * rj[c];
     }
   }
   for (int j = nd; j < n; ++j) dr_.row(j).head(nc) *= 1.0 / L_(j, j);
@@ -446,6 +603,21 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
     const double hi = c < n ? p.ub[c] : p.ubA[c - n];
     const bool none = (lo == -kInf && hi == kInf) || (c >= n && !(row_norm_[c - n] > 0.0));
     dn2_[c] = none || state_[c] != kInactive ? 0.0 : dc_.col(c).head(n).squaredNorm();
+    // Non-zero pattern of column c: [lo, hi) plus entry t (see above; rows: row_tail_).
+    int lo_c = 0;
+    int hi_c = nd;
+    int t = -1;
+    if (c < n) {
+      lo_c = c;
+      hi_c = c < nd ? nd : c + 1;
+    } else if (row_tail_[c - n] == -2) {
+      hi_c = n;
+    } else {
+      t = row_tail_[c - n];
+    }
+    cpat_(0, c) = lo_c;
+    cpat_(1, c) = hi_c;
+    cpat_(2, c) = t;
   }
   // Unconstrained minimum: L' x = -L^-1 g.
   v_.head(n) = p.g.head(n);
@@ -457,7 +629,11 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
       if (!(dn2 > 0.0)) continue;
       const double lo = c < n ? p.lb[c] : p.lbA[c - n];
       const double hi = c < n ? p.ub[c] : p.ubA[c - n];
-      const double nx = dc_.col(c).head(n).dot(v_.head(n));
+      const int lo_c = cpat_(0, c);
+      const int len = cpat_(1, c) - lo_c;
+      const int t = cpat_(2, c);
+      const double* dcc = dc_.data() + static_cast<std::ptrdiff_t>(c) * NMax;
+      const double nx = detail::dotTail(dcc, v_.data(), lo_c, lo_c + len) + (t >= 0 ? dcc[t] * v_[t] : 0.0);
       const double l0 = lam_[c];
       // Minimiser of the dual along lam_c: the lower side pushes up (lam >= 0), the upper
       // side down (lam <= 0), zero when neither binds (infinite bounds give +-inf: not taken).
@@ -467,7 +643,10 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
         if (!(l1 < 0.0)) l1 = 0.0;
       }
       if (l1 != l0) {
-        v_.head(n) += (l1 - l0) * dc_.col(c).head(n);
+        const double dl = l1 - l0;
+        double* __restrict vd = v_.data();
+        for (int i = lo_c; i < lo_c + len; ++i) vd[i] += dl * dcc[i];
+        if (t >= 0) vd[t] += dl * dcc[t];
         lam_[c] = l1;
       }
     }
@@ -478,10 +657,27 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
   int cnt = 0;
   for (int c = 0; c < nc; ++c) cnt += lam_[c] != 0.0 && std::isfinite(lam_[c]) ? 1 : 0;
   if (cnt > settings.max_iterations) return 0;
-  int guess = 0;
+  // Most confident first (largest |lam_c| |d_c|: the multiplier scaled to a unit normal),
+  // so that the wrong-signed ones, dropped next, tend to sit at the end of R (a drop of
+  // column k costs q - 1 - k rotations).
+  int cnt2 = 0;
   for (int c = 0; c < nc; ++c) {
     const double lam = lam_[c];
     if (lam == 0.0 || !std::isfinite(lam)) continue;
+    const double key = std::abs(lam) * std::sqrt(dn2_[c]);
+    int k = cnt2++;
+    while (k > 0 && order_key_[k - 1] < key) {
+      order_[k] = order_[k - 1];
+      order_key_[k] = order_key_[k - 1];
+      --k;
+    }
+    order_[k] = c;
+    order_key_[k] = key;
+  }
+  int guess = 0;
+  for (int k = 0; k < cnt2; ++k) {
+    const int c = order_[k];
+    const double lam = lam_[c];
     if (lam > 0.0) {
       d_.head(n) = dc_.col(c).head(n);
     } else {
@@ -535,6 +731,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   sol.active = 0;
   sol.warm_kept = 0;
   sol.crash_guess = 0;
+  sol.explicit_j = false;
   sol.feasible = false;
   sol.max_violation = kInf;
   sol.objective = 0.0;
@@ -587,6 +784,9 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
 
   if (!factor(p)) return QpStatus::kNotConvex;
   j_ready_ = false;
+  n_ops_ = 0;
+  n_refl_ = 0;
+  op_cost_ = 0.0;
   int iter = 0;
 
   // Set-up of the working set without J: the equalities (never dropped), then the
@@ -630,10 +830,21 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   } else if (settings.crash_sweeps > 0 && q_ == 0) {
     sol.crash_guess = crash(p);
   }
-  const bool setup_used = warm_used || sol.crash_guess > 0;
   iter += sol.crash_guess;  // the crash's adds are active-set changes (the warm re-adds are not)
-  solveBlocked(p);
-  // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0.
+  // J' g and the multipliers of the working set; the point once the drops are done.
+  gw_.head(n) = p.g.head(n);
+  forwardSolve(gw_, 0);
+  applyQt(gw_);
+  blockedMultipliers(p);
+  // Dual feasibility of the warm set: drop the most negative multiplier until u >= 0. The
+  // drops' rotations also turn gw_ = J' g, so only the multipliers are recomputed per
+  // drop (O(q^2)) and the point once at the end.
+  track_gw_ = true;
+  // After a crash the op list is not updated by these drops (R and gw_ are): Q is rebuilt
+  // from the stored L^-1 n columns of the survivors afterwards, a shorter op list than
+  // the guess's reflections plus every drop's rotations.
+  defer_q_ = sol.crash_guess > 0 && !j_ready_;
+  bool dropped = false;
   while (q_ > n_eq_active) {
     int worst = -1;
     double umin = 0.0;
@@ -645,11 +856,58 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       }
     }
     if (worst < 0) break;
-    if (!j_ready_) materializeJ();
     dropActive(worst);
     ++iter;
-    solveActiveSet(p);
+    dropped = true;
+    blockedMultipliers(p);
   }
+  track_gw_ = false;
+  if (defer_q_ && dropped) {
+    // Same columns, same order: the same R in exact arithmetic (its diagonal kept > 0),
+    // so the multipliers stay >= 0; a column now found dependent is left out.
+    defer_q_ = false;
+    const int keep = q_;
+    for (int k = 0; k < keep; ++k) {
+      keep_id_[k] = active_[k];
+      keep_kind_[k] = state_[active_[k]];
+      state_[active_[k]] = kInactive;
+    }
+    q_ = 0;
+    n_ops_ = 0;
+    n_refl_ = 0;
+    op_cost_ = 0.0;
+    for (int k = 0; k < keep; ++k) {
+      const int c = keep_id_[k];
+      d_.head(n) = dc_.col(c).head(n);
+      if (keep_kind_[k] == kUpper) d_.head(n) = -d_.head(n);
+      (void)addBlocked(c, keep_kind_[k]);
+    }
+    solveBlocked(p);
+    // Rounding could leave a tiny negative multiplier: the ordinary drops (rarely any).
+    while (q_ > n_eq_active) {
+      int worst = -1;
+      double umin = 0.0;
+      for (int k = 0; k < q_; ++k) {
+        if (u_[k] < umin) {
+          umin = u_[k];
+          worst = k;
+        }
+      }
+      if (worst < 0) break;
+      dropActive(worst);
+      ++iter;
+      if (j_ready_) {
+        solveActiveSet(p);
+      } else {
+        solveBlocked(p);
+      }
+    }
+  } else if (j_ready_) {
+    solveActiveSet(p);
+  } else {
+    blockedPrimal();
+  }
+  defer_q_ = false;
   for (int k = 0; k < q_; ++k) {
     if (state_[active_[k]] != kEquality) ++sol.warm_kept;
   }
@@ -675,9 +933,6 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       status = QpStatus::kIterationLimit;
       break;
     }
-    // A cold start drops constraints early (and then needs J anyway): form J at once; a
-    // warm start usually ends after an add or two, done without J.
-    if (!j_ready_ && !setup_used) materializeJ();
     const std::int8_t kind = sign > 0 ? kLower : kUpper;  // every equality is active or redundant
     double u_plus = 0.0;
     bool added = false;
@@ -688,12 +943,19 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
         break;
       }
       ++iter;
-      // Without J (until the first drop) the products go through L and the reflections.
+      // Without J the products go through L and the op list.
+      maybeMaterializeJ();
       if (j_ready_) {
         computeNormal(p, cp, sign);
         d_norm_ = d_.head(n).norm();
       } else {
-        lnormal(p, cp, sign);
+        if (sol.crash_guess > 0) {
+          // L^-1 n is stored for every constraint after a crash.
+          d_.head(n) = dc_.col(cp).head(n);
+          if (sign < 0) d_.head(n) = -d_.head(n);
+        } else {
+          lnormal(p, cp, sign);
+        }
         prepareBlocked();
       }
       const int q = q_;
@@ -708,7 +970,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       }
       if (q > 0) {
         r_.head(q) = d_.head(q);
-        R_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+        solveR(r_);
       }
       // Partial step: largest dual step keeping inequality multipliers >= 0.
       double t1 = kInf;
@@ -746,7 +1008,6 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
         added = true;
       } else {
         u_[blocking] = 0.0;
-        if (!j_ready_) materializeJ();  // Givens rotations of a drop need the explicit J
         dropActive(blocking);
       }
     }
@@ -754,6 +1015,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   }
 
   sol.iterations = iter;
+  sol.explicit_j = j_ready_;
   if (status == QpStatus::kOptimal) {
     finish(p, sol, x_);
     sol.feasible = true;
