@@ -12,6 +12,7 @@
 #include <Eigen/Jacobi>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "ramo/core/qp/qp.hpp"
 
@@ -586,15 +587,36 @@ int QpSolver<NMax, MMax>::crash(const Problem& p) {
     double* __restrict rj = dr_.data() + static_cast<std::ptrdiff_t>(j) * kCMax;
     const double inv = 1.0 / L_(j, j);
     for (int c = 0; c <= j; ++c) rj[c] *= inv;
-    for (int c = n; c < nc; ++c) rj[c] *= inv;
     for (int i = j + 1; i < nd; ++i) {
       const double lij = L_(i, j);
       if (lij == 0.0) continue;
       double* __restrict ri = dr_.data() + static_cast<std::ptrdiff_t>(i) * kCMax;
       for (int c = 0; c <= j; ++c) ri[c] -= lij * rj[c];
-      for (int c = n; c < nc; ++c) ri[c] -= lij * rj[c];
     }
   }
+  // The row columns: left-looking, a panel of W columns held in registers while row i
+  // takes the contributions of rows 0 .. i-1 (a load per element and update instead of
+  // a load and a store). Panels of 8, then 4, then single columns.
+  const auto panel = [this, nd](auto width, int c0) {
+    constexpr int kW = decltype(width)::value;
+    constexpr std::size_t kWs = kW;
+    for (int i = 0; i < nd; ++i) {
+      double* __restrict ri = dr_.data() + static_cast<std::ptrdiff_t>(i) * kCMax + c0;
+      double acc[kWs];
+      for (int t = 0; t < kW; ++t) acc[t] = ri[t];
+      for (int j = 0; j < i; ++j) {
+        const double lij = L_(i, j);
+        const double* __restrict rj = dr_.data() + static_cast<std::ptrdiff_t>(j) * kCMax + c0;
+        for (int t = 0; t < kW; ++t) acc[t] -= lij * rj[t];
+      }
+      const double inv = 1.0 / L_(i, i);
+      for (int t = 0; t < kW; ++t) ri[t] = acc[t] * inv;
+    }
+  };
+  int c0 = n;
+  for (; c0 + 8 <= nc; c0 += 8) panel(std::integral_constant<int, 8>{}, c0);
+  for (; c0 + 4 <= nc; c0 += 4) panel(std::integral_constant<int, 4>{}, c0);
+  for (; c0 < nc; ++c0) panel(std::integral_constant<int, 1>{}, c0);
   for (int j = nd; j < n; ++j) dr_.row(j).head(nc) *= 1.0 / L_(j, j);
   dc_.topLeftCorner(n, nc) = dr_.topLeftCorner(n, nc);
   for (int c = 0; c < nc; ++c) {
