@@ -20,16 +20,11 @@ namespace adv = test::adversarial;
 
 constexpr int kCycles = 2000;
 
-/// Known controller limitation (docs/adversarial.md): the stoppable velocity bound of
-/// safe_stop.hpp underestimates the Euler-integrated stopping distance by up to
-/// a dt^2 / 8 when v is not a multiple of a dt; in the last cycle before the limit the
-/// acceleration bound then wins ("braking wins") and the joint ends up to a dt^2 / 8
-/// beyond its limit (measured 1.09e-5 rad with a = 6 rad/s^2, dt = 4 ms), where it stays
-/// (it may only move back, and the task pulls it on). The tests allow exactly that much.
-double limitOvershoot() {
-  const auto cfg = test::suctionConfig();
-  return cfg.joint_acceleration.maxCoeff() * cfg.dt * cfg.dt / 8.0 + 1e-12;
-}
+/// How far q may leave its joint limits: floating-point rounding only. The stoppable
+/// velocity bound of safe_stop.hpp is the exact stopping speed of the controller's Euler
+/// integration; the continuous-time bound it replaced let the base joint of goal_at_bound
+/// end 1.09e-5 rad (up to a dt^2/8) beyond its limit (docs/adversarial.md).
+constexpr double kLimitRounding = 1e-12;  // rad
 
 /// Lower bounds that prove the case is adversarial (measured values in the comments, one
 /// run of 2000 cycles; the bounds leave ~20 % margin).
@@ -92,7 +87,7 @@ void expectSafe(const Checked& ck, const char* what) {
   EXPECT_EQ(ck.fallback_without_fault, 0) << what;
   EXPECT_TRUE(r.all_finite) << what;
   EXPECT_LE(r.max_velocity_ratio, 1.0 + 1e-9) << what;
-  EXPECT_GE(r.min_limit_margin, -limitOvershoot()) << what << ": q left its joint limits by more than a dt^2/8";
+  EXPECT_GE(r.min_limit_margin, -kLimitRounding) << what << ": q left its joint limits";
 }
 
 TEST_P(Adversarial, BoundedSafeAndReallyAdversarial) {
@@ -166,7 +161,7 @@ TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBo
     last = out;
   });
   expectSafe(Checked{r, 0, 0, 0}, "goal_at_bound");
-  EXPECT_GE(min_margin, -limitOvershoot()) << "the stoppable bounds keep the joint (almost) inside its limit";
+  EXPECT_GE(min_margin, -kLimitRounding) << "the stoppable bounds keep the joint inside its limit";
   EXPECT_EQ(pressed_joint, kCycles - 500) << "the base joint stays at its limit once it got there";
   EXPECT_EQ(am_at_bound, kCycles - 500) << "u and theta_z stay on their upper bounds";
   EXPECT_GT(last.goal_position_error, 0.2) << "the goal is out of reach behind the joint limit";

@@ -85,8 +85,10 @@ TEST(StoppableBounds, JointDrivenAtItsBoundNeverCrossesTheLimit) {
   for (int k = 0; k < 5000; ++k) {
     stoppableVelocityBounds<1>(q, lower, upper, vmax, amax, dt, lb, ub);
     const double vn = std::min(ub[0], v + amax[0] * dt);
-    // The last cycles before the limit may brake by up to 2 a_max dt (the one-cycle room cap).
-    ASSERT_GE(vn, v - 2.0 * amax[0] * dt * (1 + 1e-9) - 1e-12) << "bound demands too hard a braking at k " << k;
+    // The bound never asks for more braking than the acceleration limit gives (exact
+    // discrete stopping speed), not even in the last cycles before the limit.
+    // (Rounding: 1e-12 rad of q in one cycle.)
+    ASSERT_GE(vn, v - amax[0] * dt - 1e-12 / dt) << "bound demands too hard a braking at k " << k;
     v = vn;
     q[0] += v * dt;
     ASSERT_LE(q[0], upper[0] + 1e-12);

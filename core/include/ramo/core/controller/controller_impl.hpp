@@ -318,20 +318,14 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   (void)b.begin(problem_, kJ, kF, g.regularisation);
   RowV row;
 
-  // 8: joint velocity bounds that keep every joint stoppable inside its position limits.
+  // 8: joint velocity bounds that keep every joint stoppable inside its position limits
+  // (exact for the integration q += qd_cmd dt, safe_stop.hpp) and within the acceleration
+  // limit of the last command, so the command never jumps; braking wins where they disagree.
   VecJ lbq, ubq;
-  stoppableVelocityBounds<kJ>(in.q, chain_.lower, chain_.upper, chain_.velocity_limit, config_.joint_acceleration, dt,
-                              lbq, ubq);
+  jointCommandBounds<kJ>(in.q, chain_.lower, chain_.upper, chain_.velocity_limit, config_.joint_acceleration, dt,
+                         qd_cmd_, lbq, ubq);
   for (int j = 0; j < kJ; ++j) {
-    // ... and within the acceleration limit of the last command, so the command never
-    // jumps. Where the two disagree (a joint too fast to stop in its room), braking wins.
-    const double dv = config_.joint_acceleration[j] * dt;
-    double lo = std::max(lbq[j], qd_cmd_[j] - dv);
-    double hi = std::min(ubq[j], qd_cmd_[j] + dv);
-    if (lo > hi) {
-      lo = hi = qd_cmd_[j] > 0.0 ? std::max(qd_cmd_[j] - dv, lbq[j]) : std::min(qd_cmd_[j] + dv, ubq[j]);
-    }
-    (void)b.setBounds(j, lo, hi);
+    (void)b.setBounds(j, lbq[j], ubq[j]);
     if (in.q[j] <= chain_.lower[j] || in.q[j] >= chain_.upper[j]) out.faults.set(Fault::kJointLimit);
   }
   // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max.

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ramo {
 
@@ -31,28 +32,84 @@ template <int NJ>
   return out;
 }
 
+/// Largest speed v >= 0 (rad/s, or m/s) from which a joint that brakes by a dt per cycle,
+/// as the controller integrates it, comes to rest within room (rad, or m) of its limit.
+/// @param room  distance to the limit ahead, rad; <= 0 (or NaN) gives 0
+/// @param a     deceleration limit, rad/s^2 (> 0)
+/// @param dt    cycle period, s (> 0)
+///
+/// Derivation. Controller::step commands v_k and the joint moves q_{k+1} = q_k + v_k dt
+/// (q_target = q + qd_cmd dt), the command changing by at most a dt per cycle. The
+/// shortest stop after a command v is therefore v, v - a dt, v - 2 a dt, ... while
+/// positive, then 0: D(v) = dt * (sum of the positive terms). The first n terms cover
+/// D_n(v) = n dt (v - (n - 1) a dt / 2), and that sum is largest when it takes exactly the
+/// positive terms, so D(v) = max_{n >= 1} D_n(v). Hence
+///   D(v) <= room  <=>  v <= g(n) = room / (n dt) + (n - 1) a dt / 2  for every n >= 1,
+/// and the exact bound is min_n g(n). g is convex in n; g(n) <= g(n + 1) iff r <= n (n + 1) / 2
+/// with r = room / (a dt^2), so the minimum is at the n with n (n - 1) / 2 <= r <= n (n + 1) / 2,
+/// n = floor((1 + sqrt(8 r + 1)) / 2); its neighbours n +- 1 are taken as well, so a
+/// rounded square root cannot miss it. g(1) = room / dt is the one-cycle room cap.
+/// (The continuous-time bound v^2 / (2a) + v dt / 2 <= room used before equals D(v) only
+/// when v is a multiple of a dt; otherwise D(v) is larger by a dt^2 f (1 - f) / 2 <= a dt^2 / 8,
+/// f the fractional part of v / (a dt), and a joint braking onto its limit ended up to
+/// a dt^2 / 8 beyond it: docs/adversarial.md.)
+///
+/// Why it holds cycle after cycle: D(v) = v dt + D(max(v - a dt, 0)). A command
+/// v <= stoppableSpeed(room) leaves room' = room - v dt >= D(max(v - a dt, 0)), so the next
+/// cycle's bound is >= v - a dt, the acceleration limit can always meet it ("braking wins"
+/// in jointCommandBounds() is never needed) and the joint never passes its limit, up to
+/// floating-point rounding.
+[[nodiscard]] inline double stoppableSpeed(double room, double a, double dt) {
+  if (!(room > 0.0)) return 0.0;
+  const double r = room / (a * dt * dt);
+  if (!(r < 1e300)) return std::numeric_limits<double>::infinity();  // no limit in reach
+  const double n = std::floor(0.5 * (1.0 + std::sqrt(8.0 * r + 1.0)));
+  auto g = [&](double m) {
+    m = std::max(m, 1.0);
+    return room / (m * dt) + 0.5 * (m - 1.0) * a * dt;
+  };
+  return std::min(g(n), std::min(g(n - 1.0), g(n + 1.0)));
+}
+
 /// Joint velocity bounds that keep each joint able to stop inside its position limits
-/// with deceleration a_max (rad/s^2), and within its velocity limit (rad/s):
-/// qd_i <= min(v_max, sqrt(2 a (upper - q))), qd_i >= max(-v_max, -sqrt(2 a (q - lower))).
-/// A joint already beyond a limit may only move back. In the last cycles before a limit
-/// the one-cycle room cap may ask for up to 2 a_max dt of braking in one cycle.
+/// with deceleration a_max (rad/s^2), as the controller integrates it (stoppableSpeed()),
+/// and within its velocity limit (rad/s):
+/// qd_i <= min(v_max, stoppableSpeed(upper - q)), qd_i >= -min(v_max, stoppableSpeed(q - lower)).
+/// A joint at or beyond a limit may only move back.
 template <int NJ>
 void stoppableVelocityBounds(const Eigen::Matrix<double, NJ, 1>& q, const Eigen::Matrix<double, NJ, 1>& lower,
                              const Eigen::Matrix<double, NJ, 1>& upper, const Eigen::Matrix<double, NJ, 1>& v_max,
                              const Eigen::Matrix<double, NJ, 1>& a_max, double dt,
                              Eigen::Matrix<double, NJ, 1>& lb, Eigen::Matrix<double, NJ, 1>& ub) {
   for (int i = 0; i < NJ; ++i) {
-    const double room_up = upper[i] - q[i];
-    const double room_down = q[i] - lower[i];
-    // Discrete braking bound as in trapezoidVelocity(): v^2/(2a) + v dt/2 <= room.
-    auto brake = [&](double room) {
-      if (room <= 0.0) return 0.0;
-      const double a = a_max[i];
-      // ... and never more than the room left within one cycle.
-      return std::min(room / dt, -0.5 * a * dt + std::sqrt(0.25 * a * a * dt * dt + 2.0 * a * room));
-    };
-    ub[i] = std::min(v_max[i], brake(room_up));
-    lb[i] = -std::min(v_max[i], brake(room_down));
+    ub[i] = std::min(v_max[i], stoppableSpeed(upper[i] - q[i], a_max[i], dt));
+    lb[i] = -std::min(v_max[i], stoppableSpeed(q[i] - lower[i], a_max[i], dt));
+  }
+}
+
+/// Hard bounds on the next joint velocity command (QP row 8, docs/controller.md): the
+/// stoppable bounds above intersected with a_max dt around the last command qd_prev, so
+/// the command never jumps. Where the two disagree (a joint too fast to stop in its room:
+/// only if it got there from outside these bounds, e.g. started moving that fast or
+/// beyond a limit), braking wins: lo = hi = the last command braked by a_max dt, but not
+/// past the stoppable bound.
+/// @param qd_prev  last joint velocity command, rad/s
+/// @param lo, hi   bounds for the next command, rad/s (lo <= hi)
+template <int NJ>
+void jointCommandBounds(const Eigen::Matrix<double, NJ, 1>& q, const Eigen::Matrix<double, NJ, 1>& lower,
+                        const Eigen::Matrix<double, NJ, 1>& upper, const Eigen::Matrix<double, NJ, 1>& v_max,
+                        const Eigen::Matrix<double, NJ, 1>& a_max, double dt,
+                        const Eigen::Matrix<double, NJ, 1>& qd_prev, Eigen::Matrix<double, NJ, 1>& lo,
+                        Eigen::Matrix<double, NJ, 1>& hi) {
+  Eigen::Matrix<double, NJ, 1> lb, ub;
+  stoppableVelocityBounds<NJ>(q, lower, upper, v_max, a_max, dt, lb, ub);
+  for (int i = 0; i < NJ; ++i) {
+    const double dv = a_max[i] * dt;
+    double l = std::max(lb[i], qd_prev[i] - dv);
+    double h = std::min(ub[i], qd_prev[i] + dv);
+    if (l > h) l = h = qd_prev[i] > 0.0 ? std::max(qd_prev[i] - dv, lb[i]) : std::min(qd_prev[i] + dv, ub[i]);
+    lo[i] = l;
+    hi[i] = h;
   }
 }
 
