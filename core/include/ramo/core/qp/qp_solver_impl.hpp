@@ -867,6 +867,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   // the guess's reflections plus every drop's rotations.
   defer_q_ = sol.crash_guess > 0 && !j_ready_;
   bool dropped = false;
+  int untouched = q_;  // leading columns of R (and reflections) no drop has moved
   while (q_ > n_eq_active) {
     int worst = -1;
     double umin = 0.0;
@@ -878,6 +879,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       }
     }
     if (worst < 0) break;
+    if (worst < untouched) untouched = worst;
     dropActive(worst);
     ++iter;
     dropped = true;
@@ -886,19 +888,22 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   track_gw_ = false;
   if (defer_q_ && dropped) {
     // Same columns, same order: the same R in exact arithmetic (its diagonal kept > 0),
-    // so the multipliers stay >= 0; a column now found dependent is left out.
+    // so the multipliers stay >= 0; a column now found dependent is left out. The first
+    // `untouched` columns kept their place and their reflections (op k = reflection of
+    // column k: the crash's op list holds only those): only the rest is re-added.
     defer_q_ = false;
     const int keep = q_;
-    for (int k = 0; k < keep; ++k) {
+    for (int k = untouched; k < keep; ++k) {
       keep_id_[k] = active_[k];
       keep_kind_[k] = state_[active_[k]];
       state_[active_[k]] = kInactive;
     }
-    q_ = 0;
-    n_ops_ = 0;
-    n_refl_ = 0;
+    q_ = untouched;
+    n_ops_ = untouched;
+    n_refl_ = untouched;
     op_cost_ = 0.0;
-    for (int k = 0; k < keep; ++k) {
+    for (int k = 0; k < untouched; ++k) op_cost_ += 2.0 * (n - k);
+    for (int k = untouched; k < keep; ++k) {
       const int c = keep_id_[k];
       d_.head(n) = dc_.col(c).head(n);
       if (keep_kind_[k] == kUpper) d_.head(n) = -d_.head(n);
