@@ -104,6 +104,11 @@ void runSequence(benchmark::State& st, bool warm) {
   auto sol = std::make_unique<Solution>();
   solver->settings.warm_start = warm;
   std::vector<double> t, it, active;
+  // Per problem, the fastest of all passes: every pass does the same work on problem k (the
+  // warm state is reset at the start of a pass), so the minimum removes preemption and
+  // cache interference from other processes, and its maximum over the sequence is a
+  // robust figure for the worst solve on a shared machine.
+  std::vector<double> fastest(static_cast<std::size_t>(kProblems), 1e9);
   t.reserve(20 * kProblems);
   it.reserve(20 * kProblems);
   active.reserve(20 * kProblems);
@@ -120,6 +125,8 @@ void runSequence(benchmark::State& st, bool warm) {
       }
       benchmark::DoNotOptimize(sol->x.data());
       if (warm && k == 0) continue;  // nothing to warm-start from: not counted as a warm solve
+      double& f = fastest[static_cast<std::size_t>(k)];
+      f = std::min(f, seconds(a, b));
       t.push_back(seconds(a, b));
       it.push_back(sol->iterations);
       active.push_back(sol->active);
@@ -127,6 +134,9 @@ void runSequence(benchmark::State& st, bool warm) {
   }
   st.SetItemsProcessed(st.iterations() * kProblems);
   report(st, t, it, active);
+  if (warm) fastest.erase(fastest.begin());
+  st.counters["worst_of_fastest_us"] = 1e6 * *std::max_element(fastest.begin(), fastest.end());
+  st.counters["median_of_fastest_us"] = 1e6 * quantile(fastest, 0.5);
 }
 
 void BM_Qp_SequenceWarm(benchmark::State& st) { runSequence(st, true); }
