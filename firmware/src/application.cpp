@@ -309,10 +309,17 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
     case SupervisorState::kStopped:
       break;
   }
-  // Safe stop (possibly entered above in this cycle): synchronised deceleration within
-  // each joint's acceleration limit (core/controller/safe_stop.hpp), then quick stop and disable.
+  // Safe stop (possibly entered above in this cycle): deceleration within each joint's
+  // acceleration limit, synchronised unless that would carry a joint past its URDF limit
+  // (core/controller/safe_stop.hpp), then quick stop and disable. The stop is computed on
+  // the position targets, not the measured positions: target_ is what the drives are told
+  // to reach and it integrates exactly as target_ += v dt, the integration safeStopVelocity's
+  // stopping distance is exact for, so the last target (where the drives come to rest) is
+  // within the limits; the measured position lags the target by the drive's following
+  // error (room from it would be too large) and is stale or absent for a drive that faulted
+  // or fell silent, the very cases that start this stop.
   if (state_ == SupervisorState::kSafeStop) {
-    const VecJ v = safeStopVelocity<kJ>(target_v_, a_max_, dt_);
+    const VecJ v = safeStopVelocity<kJ>(target_, lower_, upper_, a_max_, dt_, target_v_);
     target_ += v * dt_;
     target_v_ = v;
     if ((v.array() == 0.0).all()) {

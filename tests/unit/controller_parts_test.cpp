@@ -52,7 +52,8 @@ TEST(SafeStop, SynchronisedDecelerationWithinLimits) {
   V prev = qd;
   int steps = 0;
   while (prev.norm() > 0.0 && steps < 10000) {
-    const V next = safeStopVelocity<6>(prev, a, dt);
+    // No limit in reach (q = 0 inside +-100 rad): the plain synchronous ramp.
+    const V next = safeStopVelocity<6>(V::Zero(), V::Constant(-100.0), V::Constant(100.0), a, dt, prev);
     for (int i = 0; i < 6; ++i) {
       ASSERT_LE(std::abs(next[i] - prev[i]), a[i] * dt * (1 + 1e-12));
       ASSERT_LE(std::abs(next[i]), std::abs(prev[i]));
@@ -71,7 +72,7 @@ TEST(SafeStop, SynchronisedDecelerationWithinLimits) {
 TEST(SafeStop, NonFiniteVelocitiesAreZeroed) {
   using V = Eigen::Matrix<double, 2, 1>;
   V qd(std::nan(""), 1.0);
-  const V out = safeStopVelocity<2>(qd, V::Constant(1.0), 0.001);
+  const V out = safeStopVelocity<2>(V::Zero(), V::Constant(-1.0), V::Constant(1.0), V::Constant(1.0), 0.001, qd);
   EXPECT_EQ(out[0], 0.0);
   EXPECT_GT(out[1], 0.0);
 }

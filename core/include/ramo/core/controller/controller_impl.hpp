@@ -252,7 +252,9 @@ void Controller<D>::collectTrajectoryHull(const Inputs& in) {
 
 template <class D>
 void Controller<D>::fallbackCommand(const Inputs& in, Outputs& out) {
-  qd_cmd_ = safeStopVelocity<kJ>(qd_cmd_, config_.joint_acceleration, config_.dt);
+  // Limit-aware stop from the measured q (the plant integrates q_target = q + qd_cmd dt
+  // below); a non-finite q_i makes joint i brake at its acceleration limit.
+  qd_cmd_ = safeStopVelocity<kJ>(in.q, chain_.lower, chain_.upper, config_.joint_acceleration, config_.dt, qd_cmd_);
   chi_dot_.setZero();
   out.fallback = true;
   out.qd_cmd = qd_cmd_;

@@ -1,9 +1,12 @@
 #pragma once
-/// Safe fallback command (issue 7, DESIGN.md): when the QP cannot give a usable answer,
-/// every joint decelerates to standstill within its acceleration limit. The stop is
-/// path-synchronous: all joints scale their velocity by the same factor so that they
-/// reach zero together and the robot keeps moving along the direction it had (no
-/// swerve), as a category-2 stop does.
+/// Safe fallback command (issue 7, DESIGN.md): when the QP cannot give a usable answer
+/// (and in the firmware's fault stop), every joint decelerates to standstill within its
+/// acceleration limit and inside its position limits (safeStopVelocity). The stop is
+/// path-synchronous while that is safe: all joints scale their velocity by the same factor
+/// so that they reach zero together and the robot keeps moving along the direction it had
+/// (no swerve), as a category-2 stop does; a joint that the common ramp would carry past
+/// its limit brakes harder, onto its stoppable bound (stoppableSpeed). Also the controller's
+/// joint velocity bounds (QP row 8).
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -11,26 +14,6 @@
 #include <limits>
 
 namespace ramo {
-
-/// Velocity command for the next cycle of a synchronised stop.
-/// @param qd      current commanded joint velocities, rad/s
-/// @param a_max   per-joint deceleration limits, rad/s^2 (> 0)
-/// @param dt      cycle period, s
-/// @return        joint velocities that decrease every |qd_i| by at most a_max_i * dt
-template <int NJ>
-[[nodiscard]] Eigen::Matrix<double, NJ, 1> safeStopVelocity(const Eigen::Matrix<double, NJ, 1>& qd,
-                                                             const Eigen::Matrix<double, NJ, 1>& a_max, double dt) {
-  // Time to stop for each joint at its own limit; the slowest sets the common ramp.
-  double t_stop = 0.0;
-  for (int i = 0; i < NJ; ++i) {
-    if (std::isfinite(qd[i])) t_stop = std::max(t_stop, std::abs(qd[i]) / a_max[i]);
-  }
-  Eigen::Matrix<double, NJ, 1> out = Eigen::Matrix<double, NJ, 1>::Zero();
-  if (t_stop <= dt) return out;
-  const double scale = 1.0 - dt / t_stop;
-  for (int i = 0; i < NJ; ++i) out[i] = std::isfinite(qd[i]) ? qd[i] * scale : 0.0;
-  return out;
-}
 
 /// Largest speed v >= 0 (rad/s, or m/s) from which a joint that brakes by a dt per cycle,
 /// as the controller integrates it, comes to rest within room (rad, or m) of its limit.
@@ -69,6 +52,78 @@ template <int NJ>
     return room / (m * dt) + 0.5 * (m - 1.0) * a * dt;
   };
   return std::min(g(n), std::min(g(n - 1.0), g(n + 1.0)));
+}
+
+/// Velocity command for the next cycle of a safe stop that keeps every joint inside its
+/// position limits (joint limits first, path synchrony whenever it is safe).
+/// @param q       joint positions the command is applied from, rad: the integration is
+///                q += out * dt (Controller::step: the measured q; firmware: the position
+///                target). A non-finite q_i counts as "at its limit" (joint i brakes at a_max_i)
+/// @param lower, upper  joint position limits, rad (infinite: no limit)
+/// @param a_max   per-joint deceleration limits, rad/s^2 (> 0)
+/// @param dt      cycle period, s (> 0)
+/// @param qd      current (last) joint velocity commands, rad/s; non-finite entries give 0
+/// @return        the next commands: every |qd_i| decreases by at most a_max_i dt, never
+///                changes sign, and each joint stays within its limits (below)
+///
+/// The stop is path-synchronous while that is safe: all joints scale their velocity by the
+/// same factor 1 - dt / T, T = max_i |qd_i| / a_max_i (the longest stopping time), so they
+/// reach zero together and the robot keeps moving along the direction it had (no swerve),
+/// as a category-2 stop does. That common ramp is the shortest ratio-keeping stop for
+/// every joint at once: the common factor cannot fall faster than dt / T per cycle
+/// without the slowest joint braking harder than a_max. So when it would carry a joint
+/// past its limit, no stop that keeps the ratio and the acceleration limits exists, and
+/// slowing all joints harder is not an option; only that joint leaves the ratio: its
+/// command is capped at its exact discrete stoppable speed stoppableSpeed(room) (room to
+/// the limit it moves towards), which is the least extra braking that still keeps it
+/// inside its limit (it lands on the limit at rest at the latest). The other joints keep
+/// the common ramp and their mutual ratios, so the path deviation is the smallest that
+/// meets the limits and the stop takes no longer than the synchronous one (a safety
+/// assessor's order: joint limits (hard), then acceleration limits, then path synchrony).
+///
+/// Why it holds: the cap is at least |qd_i| - a_max_i dt whenever the last command qd_i
+/// respected the stoppable bound from the previous position (stoppableSpeed's "why it
+/// holds cycle after cycle"; QP row 8, jointCommandBounds), so the capped joint brakes by
+/// at most a_max_i dt, and every later stop command is again within its stoppable bound:
+/// by induction no joint ever passes its limit (up to rounding), and the joint never
+/// needs more than a_max_i dt. Only a command that was already too fast for its room
+/// (from outside those bounds, e.g. a joint beyond its limit, or started that fast) can
+/// leave the cap below |qd_i| - a_max_i dt; then the joint brakes at the maximum rate
+/// a_max_i dt per cycle, the shortest stop there is, and may pass the limit.
+///
+/// Allocation-free, deterministic, no exceptions. Bit-identical to the plain synchronous
+/// ramp whenever no cap binds.
+template <int NJ>
+[[nodiscard]] Eigen::Matrix<double, NJ, 1> safeStopVelocity(const Eigen::Matrix<double, NJ, 1>& q,
+                                                             const Eigen::Matrix<double, NJ, 1>& lower,
+                                                             const Eigen::Matrix<double, NJ, 1>& upper,
+                                                             const Eigen::Matrix<double, NJ, 1>& a_max, double dt,
+                                                             const Eigen::Matrix<double, NJ, 1>& qd) {
+  // Time to stop for each joint at its own limit; the slowest sets the common ramp.
+  double t_stop = 0.0;
+  for (int i = 0; i < NJ; ++i) {
+    if (std::isfinite(qd[i])) t_stop = std::max(t_stop, std::abs(qd[i]) / a_max[i]);
+  }
+  Eigen::Matrix<double, NJ, 1> out = Eigen::Matrix<double, NJ, 1>::Zero();
+  // Every |qd_i| <= a_max_i dt: standing still next cycle is within the acceleration
+  // limits and moves no joint further.
+  if (t_stop <= dt) return out;
+  const double scale = 1.0 - dt / t_stop;
+  for (int i = 0; i < NJ; ++i) {
+    if (!std::isfinite(qd[i])) continue;
+    const double ramp = qd[i] * scale;  // the synchronous command
+    const double v = std::abs(qd[i]);
+    // Room to the limit joint i moves towards (NaN for a non-finite q: stoppableSpeed gives 0).
+    const double room = qd[i] > 0.0 ? upper[i] - q[i] : q[i] - lower[i];
+    const double cap = stoppableSpeed(room, a_max[i], dt);
+    if (std::abs(ramp) <= cap) {
+      out[i] = ramp;
+    } else {
+      // Brake harder than the ramp onto the stoppable bound, but by at most a_max dt.
+      out[i] = std::copysign(std::max(cap, v - a_max[i] * dt), qd[i]);
+    }
+  }
+  return out;
 }
 
 /// Joint velocity bounds that keep each joint able to stop inside its position limits
