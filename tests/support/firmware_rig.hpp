@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -93,6 +94,10 @@ struct FirmwareRig {
         prev_v = v;
         have_prev_v = true;
       }
+      const config::Task<SuctionDims>& task = app->task();
+      for (int j = 0; j < 6; ++j) {
+        worst_limit_excess = std::max({worst_limit_excess, t[j] - task.chain.upper[j], task.chain.lower[j] - t[j]});
+      }
       prev_target = t;
       have_prev = true;
       // The drives follow the RPDO targets exactly (SimulatedCia402Drive, no lag): the
@@ -128,6 +133,8 @@ struct FirmwareRig {
   VecJ prev_target = VecJ::Zero(), prev_v = VecJ::Zero();
   bool have_prev = false, have_prev_v = false;
   double worst_v_ratio = 0.0, worst_a_ratio = 0.0;  ///< max |step| / limit over the run
+  /// Largest distance of a position target beyond its joint's URDF limit, rad (-inf: none yet).
+  double worst_limit_excess = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace ramo::test

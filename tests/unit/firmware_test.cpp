@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "firmware_rig.hpp"
+#include "ramo/core/controller/safe_stop.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/signals.hpp"
 
@@ -17,6 +18,10 @@ namespace {
 using firmware::SupervisorState;
 namespace fw_fault = firmware::fw_fault;
 constexpr double kTol = 1e-6;  // relative, floating-point slack on the limits
+// rad: how far a position target may be beyond its joint limit. The controller's joint
+// bounds (row 8) start from the measured position, the target quantised to encoder
+// counts (2 pi / 2^20 = 6e-6 rad): half a count, with rounding.
+constexpr double kLimitTol = 4e-6;
 
 TEST(Firmware, IkPutsTheCupAboveTheLearnedStartPointingDown) {
   test::FirmwareRig rig;
@@ -135,6 +140,7 @@ TEST_P(FirmwareFault, EndsInSafeStopWithinTheLimits) {
   EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
   EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
   EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
+  EXPECT_LE(rig.worst_limit_excess, kLimitTol) << "a target beyond its joint limit";
   if (c.inject == Inject::kStalePerception) {
     EXPECT_TRUE(held);
   }
@@ -160,6 +166,60 @@ INSTANTIATE_TEST_SUITE_P(Paths, FirmwareFault,
                                            FaultCase{Inject::kWatchdog, fw_fault::kWatchdog, "watchdog"},
                                            FaultCase{Inject::kSignal, fw_fault::kSignal, "sigterm"}),
                          [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
+
+// The fault stop near a joint limit. The elbow (joint 2) turns slowly downwards at the
+// start of the approach (~0.05 rad/s) while the shoulder pan and the wrist (joints 0, 5)
+// turn at ~0.45 rad/s; here its lower limit is 0.05 rad below the start, so it nears that
+// limit (the controller would brake it onto it, QP row 8). A drive fault (on the wrist 2
+// drive) comes in the first cycle in which the synchronous ramp, set by the fast joints,
+// would carry the elbow more than 1 mrad past its limit (measured: 2.4 mrad above it at
+// 0.06 rad/s, the ramp 0.115 s long moves it 3.4 mrad); the limit-aware stop
+// (safeStopVelocity) brakes the elbow harder, within its acceleration limit, and every
+// target stays inside its limits (measured: the elbow rests on its limit, 2e-16 rad).
+TEST(FirmwareFault, DriveFaultWhileAJointBrakesOntoItsLimitStopsInsideTheLimits) {
+  constexpr int kJ = 2;
+  constexpr double kLower = 1.9765;  // rad: q0[2] = 2.0265 (the rig's IK start) - 0.05
+  test::FirmwareRig rig({}, nullptr, [&](config::Task<SuctionDims>& t) { t.chain.lower[kJ] = kLower; });
+  ASSERT_NEAR(rig.q0[kJ] - 0.05, kLower, 0.002) << "the rig's start moved: place the limit again";
+  ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
+  const double a = rig.app->accelerationLimit()[kJ], dt = rig.app->period();
+  // The plain synchronous ramp (the slowest joint's stopping time T) moves the elbow
+  // v (T - dt) / 2 further.
+  auto rampTravel = [&] {
+    double t_stop = 0.0;
+    for (int j = 0; j < 6; ++j) t_stop = std::max(t_stop, std::abs(rig.app->targetVelocity()[j]) / rig.app->accelerationLimit()[j]);
+    return -0.5 * rig.app->targetVelocity()[kJ] * (t_stop - dt);
+  };
+  const int n = rig.stepUntil([&] { return rampTravel() > rig.app->targets()[kJ] - kLower + 1e-3; }, 3000);
+  ASSERT_LT(n, 3000) << "the synchronous ramp never would have passed the limit: no test";
+  ASSERT_EQ(rig.app->state(), SupervisorState::kApproach);
+  const double room = rig.app->targets()[kJ] - kLower;
+  const double v = rig.app->targetVelocity()[kJ];
+  std::printf("fault at approach cycle %d: elbow %.5f rad above its limit at %.4f rad/s (its bound %.4f); "
+              "the synchronous ramp would move it %.5f rad\n",
+              n, room, v, -stoppableSpeed(room - v * dt, a, dt), rampTravel());
+  // Within the stoppable bound from the previous target (row 8), so the stop can keep it inside.
+  EXPECT_GE(v, -stoppableSpeed(room - v * dt, a, dt) - 1e-12);
+  EXPECT_LE(rig.worst_limit_excess, kLimitTol) << "beyond a limit before the fault";
+
+  rig.plant->drive("wrist_2_joint").setFollowingError(true);
+  double closest = room;
+  const int m = rig.stepUntil(
+      [&] {
+        closest = std::min(closest, rig.app->targets()[kJ] - kLower);
+        return rig.app->state() == SupervisorState::kStopped;
+      },
+      5000);
+  ASSERT_LT(m, 5000);
+  std::printf("stopped after %d cycles; elbow closest to its limit: %.3g rad, largest target beyond a limit %.3g rad\n",
+              m, closest, rig.worst_limit_excess);
+  EXPECT_NE(rig.app->faults() & fw_fault::kDriveFault, 0u);
+  EXPECT_GT(rig.app->cyclesIn(SupervisorState::kSafeStop), 1u);
+  EXPECT_LE(rig.worst_limit_excess, kLimitTol) << "the fault stop passed a joint limit";
+  EXPECT_LE(rig.worst_v_ratio, 1.0 + kTol);
+  EXPECT_LE(rig.worst_a_ratio, 1.0 + kTol);
+  EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
+}
 
 // A really infeasible QP while the arm moves (the kQpFallback case above only feeds a NaN
 // pose, which the controller rejects before its QP). The task's manifold is a disk of
