@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "../support/adversarial.hpp"
 
@@ -168,6 +169,59 @@ TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBo
   EXPECT_FALSE(last.fallback);
   std::printf("goal_at_bound: limit margin %.3g rad, joint-limit fault cycles %d, goal error %.3f m, s %.3f\n", min_margin,
               limit_fault, last.goal_position_error, last.chi[0]);
+}
+
+// Controller::step's own safe stop (fallbackCommand) near a joint limit: goal_at_bound
+// drives the base joint onto its lower limit (at its stoppable bound) while the other
+// joints still move. From the first cycle in which the plain synchronous ramp, set by the
+// joint that takes longest to stop, would carry the base joint past its limit, the object
+// pose turns non-finite (kNonFiniteInput: the fallback every cycle until rest). The
+// limit-aware stop keeps every joint within its limits (rounding only) and brakes within
+// the acceleration limit.
+TEST(AdversarialGoalAtBound, FallbackStopNearTheJointLimitStaysInside) {
+  auto sc = adv::makeScenario(adv::Case::kGoalAtBound, test::suctionConfig());
+  const auto& chain = sc->controller->chain();
+  const adv::Config& cfg = sc->controller->config();
+  const double dt = cfg.dt;
+  adv::Outputs out;
+  auto rampTravel = [&](const Eigen::Matrix<double, 6, 1>& v) {
+    double t_stop = 0.0;
+    for (int j = 0; j < 6; ++j) t_stop = std::max(t_stop, std::abs(v[j]) / cfg.joint_acceleration[j]);
+    return -0.5 * v[0] * (t_stop - dt);  // towards the lower limit
+  };
+  int k = 0;
+  for (; k < kCycles; ++k) {
+    if (k > 0 && rampTravel(sc->inputs.qd) > sc->inputs.q[0] - chain.lower[0] + 1e-5) break;
+    adv::prepareCycle(*sc, k);
+    sc->controller->step(sc->inputs, out);
+    ASSERT_FALSE(out.fallback) << "cycle " << k;
+    adv::advance(*sc, out);
+  }
+  ASSERT_LT(k, kCycles) << "the synchronous ramp never would have passed the limit: no test";
+  const double margin0 = sc->inputs.q[0] - chain.lower[0];
+  std::printf("fallback from cycle %d: base joint %.3g rad above its limit at %.4f rad/s, synchronous ramp %.3g rad\n", k,
+              margin0, sc->inputs.qd[0], rampTravel(sc->inputs.qd));
+  Eigen::Matrix<double, 6, 1> prev = sc->inputs.qd;
+  double worst_excess = -1.0, worst_dv = -1.0;
+  int stop_cycles = 0;
+  for (; stop_cycles < 2000 && (stop_cycles == 0 || (prev.array() != 0.0).any()); ++stop_cycles) {
+    adv::prepareCycle(*sc, k + stop_cycles);
+    sc->inputs.object.p.x() = std::numeric_limits<double>::quiet_NaN();
+    sc->controller->step(sc->inputs, out);
+    ASSERT_TRUE(out.fallback);
+    ASSERT_TRUE(out.faults.has(Fault::kNonFiniteInput));
+    for (int j = 0; j < 6; ++j) worst_dv = std::max(worst_dv, std::abs(out.qd_cmd[j] - prev[j]) - cfg.joint_acceleration[j] * dt);
+    prev = out.qd_cmd;
+    adv::advance(*sc, out);
+    for (int j = 0; j < 6; ++j) {
+      worst_excess = std::max({worst_excess, chain.lower[j] - sc->inputs.q[j], sc->inputs.q[j] - chain.upper[j]});
+    }
+  }
+  std::printf("at rest after %d fallback cycles: largest excess beyond a limit %.3g rad, largest |dv| - a dt %.3g rad/s\n",
+              stop_cycles, worst_excess, worst_dv);
+  EXPECT_EQ(prev.norm(), 0.0) << "not at rest";
+  EXPECT_LE(worst_excess, kLimitRounding) << "the fallback stop passed a joint limit";
+  EXPECT_LE(worst_dv, 1e-14) << "braked harder than the acceleration limit";
 }
 
 }  // namespace
