@@ -22,7 +22,8 @@
 /// orientation profile interpolates from the start orientation R_0 to R_G(chi_am).
 ///
 /// step() never allocates, throws or blocks; when the QP gives no usable answer or an
-/// input is not finite the command is the synchronised safe stop (safe_stop.hpp) and
+/// input is not finite the command is the safe stop (safe_stop.hpp: synchronised, but a joint
+/// the common ramp would carry past its position limit brakes harder, within a_max) and
 /// Outputs::faults says why. Model/Data split: the configuration is const after
 /// configure(); all per-cycle scratch lives in the object (a few hundred KB: allocate the
 /// controller once at start-up, e.g. with std::make_unique).
