@@ -12,6 +12,7 @@
 #include <Eigen/Jacobi>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <type_traits>
 
 #include "ramo/core/qp/qp.hpp"
@@ -19,12 +20,44 @@
 namespace ramo::qp {
 
 namespace detail {
-// sum_{i in [from, to)} a_i b_i with Eigen's packet reduction (a plain loop stays scalar:
-// GCC does not reassociate a floating-point sum).
+// Two-wide vectors (GCC vector extension: SSE2 on x86-64, NEON on aarch64), loaded and
+// stored unaligned. The kernels below are the solver's inner loops (the reflections of the
+// op list, the crash's sweeps, the R solves); written out because at these lengths (10-40)
+// Eigen's per-expression alignment set-up and GCC's loop versioning cost as much as the
+// arithmetic. The summation order is fixed: the same inputs give the same bits.
+using V2 = double __attribute__((vector_size(16)));
+inline V2 load2(const double* p) {
+  V2 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void store2(double* p, V2 x) { std::memcpy(p, &x, sizeof x); }
+
+// sum_{i in [from, to)} a_i b_i (two two-wide accumulators, then the scalar rest).
 inline double dotTail(const double* a, const double* b, int from, int to) {
-  if (to <= from) return 0.0;
-  using Map = Eigen::Map<const Eigen::VectorXd>;
-  return Map(a + from, to - from).dot(Map(b + from, to - from));
+  V2 s0 = {0.0, 0.0};
+  V2 s1 = {0.0, 0.0};
+  int i = from;
+  for (; i + 4 <= to; i += 4) {
+    s0 += load2(a + i) * load2(b + i);
+    s1 += load2(a + i + 2) * load2(b + i + 2);
+  }
+  if (i + 2 <= to) {
+    s0 += load2(a + i) * load2(b + i);
+    i += 2;
+  }
+  const V2 s = s0 + s1;
+  double r = s[0] + s[1];
+  if (i < to) r += a[i] * b[i];
+  return r;
+}
+
+// y_i += alpha x_i for i in [from, to).
+inline void axpyTail(double* y, double alpha, const double* x, int from, int to) {
+  const V2 av = {alpha, alpha};
+  int i = from;
+  for (; i + 2 <= to; i += 2) store2(y + i, load2(y + i) + av * load2(x + i));
+  if (i < to) y[i] += alpha * x[i];
 }
 }  // namespace detail
 
@@ -128,7 +161,7 @@ void QpSolver<NMax, MMax>::applyQt(VecN& v) const {
         const double* __restrict wd = P_.data() + static_cast<std::ptrdiff_t>(op.slot) * NMax;
         const double ts = tau * (vd[k] + detail::dotTail(wd, vd, k + 1, n));
         vd[k] -= ts;
-        for (int i = k + 1; i < n; ++i) vd[i] -= ts * wd[i];
+        detail::axpyTail(vd, -ts, wd, k + 1, n);
       }
       if (op.flip < 0) vd[k] = -vd[k];
     } else {
@@ -157,7 +190,7 @@ void QpSolver<NMax, MMax>::applyQ(VecN& v) const {
       const double* __restrict wd = P_.data() + static_cast<std::ptrdiff_t>(op.slot) * NMax;
         const double ts = tau * (vd[k] + detail::dotTail(wd, vd, k + 1, n));
       vd[k] -= ts;
-      for (int i = k + 1; i < n; ++i) vd[i] -= ts * wd[i];
+      detail::axpyTail(vd, -ts, wd, k + 1, n);
     } else {
       const double c = op.a;
       const double sn = op.b;
