@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <random>
 
 #include "ramo/core/qp/qp.hpp"
 #include "support/qp_kkt.hpp"
@@ -370,6 +371,47 @@ TEST(Qp, CrashStartOnRandomDegenerateProblems) {
   }
   EXPECT_GT(used, 1000);  // the path under test is really taken
   std::printf("crash used in %d of 2000, worst scaled KKT residual %.3g\n", used, worst);
+}
+
+// A warm set of 40 bounds whose multipliers all turn negative: the set-up drops them one
+// by one and their rotations overflow the op list (6 NMax ops) mid-way, so J is formed
+// explicitly while the drops go on (QpSolution::explicit_j). The answer must be the cold
+// one, with KKT residuals at rounding level.
+TEST(Qp, WarmDropsPastTheOpListCapacityFormJAndKeepTheAnswer) {
+  using P40 = qp::QpProblem<40, 64>;
+  using S40 = qp::QpSolver<40, 64>;
+  using X40 = qp::QpSolution<40, 64>;
+  auto p = std::make_unique<P40>();
+  auto warm = std::make_unique<S40>();
+  auto cold = std::make_unique<S40>();
+  auto sw = std::make_unique<X40>();
+  auto sc = std::make_unique<X40>();
+  cold->settings.warm_start = false;
+  constexpr int kN = 40;
+  ASSERT_TRUE(p->resize(kN, 0));
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  Eigen::Matrix<double, kN, kN> B;
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j) B(i, j) = nd(rng);
+  p->H.topLeftCorner(kN, kN) = Eigen::Matrix<double, kN, kN>::Identity() + (0.1 / kN) * B * B.transpose();
+  p->lb.head(kN).setZero();
+  // First problem: the gradient pushes every coordinate below 0, all 40 bounds active.
+  p->g.head(kN).setConstant(1.0);
+  ASSERT_EQ(warm->solve(*p, *sw), QpStatus::kOptimal);
+  ASSERT_EQ(sw->active, kN);
+  // Second: the unconstrained minimum is inside, x* = 0.5 + (40 - j) / 40 > 0.
+  Eigen::Matrix<double, kN, 1> xs;
+  for (int j = 0; j < kN; ++j) xs[j] = 0.5 + (kN - j) / static_cast<double>(kN);
+  p->g.head(kN) = -(p->H.topLeftCorner(kN, kN) * xs);
+  ASSERT_EQ(warm->solve(*p, *sw), QpStatus::kOptimal);
+  ASSERT_EQ(cold->solve(*p, *sc), QpStatus::kOptimal);
+  EXPECT_TRUE(sw->explicit_j) << "the drops' rotations did not overflow the op list: the test lost its point";
+  EXPECT_EQ(sw->active, 0);
+  EXPECT_LE((sw->x.head(kN) - xs).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_LE((sw->x.head(kN) - sc->x.head(kN)).lpNorm<Eigen::Infinity>(), 1e-12);
+  const test::KktResiduals r = test::kktResiduals(*p, *sw);
+  EXPECT_LE(r.max(), 1e-12);
 }
 
 TEST(Qp, WarmStartNeverChangesTheAnswer) {

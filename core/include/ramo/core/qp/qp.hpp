@@ -177,6 +177,7 @@ class QpSolver {
   void applyQt(VecN& v) const;                             // v = Q' v (ops in order, transposed)
   void applyQ(VecN& v) const;                              // v = Q v (ops in reverse order)
   void pushRotation(int k, double c, double s);            // a drop's rotation: J <- J G
+  void rotateJ(int k, double c, double s);                 // J <- J G on the explicit J
   void lnormal(const Problem& p, int c, int sign);         // d_ = L^-1 n_c (no J needed)
   bool addBlocked(int c, std::int8_t kind);                // QR column from d_; false if dependent
   void prepareBlocked();                                   // d_ = L^-1 n -> J' n (J not formed)

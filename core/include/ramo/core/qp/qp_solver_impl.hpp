@@ -203,6 +203,20 @@ void QpSolver<NMax, MMax>::applyQ(VecN& v) const {
 }
 
 template <int NMax, int MMax>
+void QpSolver<NMax, MMax>::rotateJ(int k, double c, double sn) {
+  // J(:, k) <- c J(:, k) - s J(:, k+1), J(:, k+1) <- s J(:, k) + c J(:, k+1).
+  const int n = n_;
+  double* __restrict a = J_.data() + static_cast<std::ptrdiff_t>(k) * NMax;
+  double* __restrict b = a + NMax;
+  for (int i = 0; i < n; ++i) {
+    const double ja = a[i];
+    const double jb = b[i];
+    a[i] = c * ja - sn * jb;
+    b[i] = sn * ja + c * jb;
+  }
+}
+
+template <int NMax, int MMax>
 void QpSolver<NMax, MMax>::pushRotation(int k, double c, double sn) {
   // J <- J G on columns (k, k+1): J(:, k) <- c J(:, k) - s J(:, k+1), J(:, k+1) <- s J(:, k)
   // + c J(:, k+1). Explicit J: applied at once; implicit: appended to the op list (J is
@@ -217,15 +231,7 @@ void QpSolver<NMax, MMax>::pushRotation(int k, double c, double sn) {
   if (defer_q_) return;  // the crash's set-up drops: Q is rebuilt afterwards (see solve)
   if (!j_ready_ && n_ops_ >= kOpMax) materializeJ();
   if (j_ready_) {
-    const int n = n_;
-    double* __restrict a = J_.data() + static_cast<std::ptrdiff_t>(k) * NMax;
-    double* __restrict b = a + NMax;
-    for (int i = 0; i < n; ++i) {
-      const double ja = a[i];
-      const double jb = b[i];
-      a[i] = c * ja - sn * jb;
-      b[i] = sn * ja + c * jb;
-    }
+    rotateJ(k, c, sn);
     return;
   }
   Op& op = ops_[static_cast<std::size_t>(n_ops_++)];
@@ -398,13 +404,12 @@ void QpSolver<NMax, MMax>::materializeJ() {
     }
   }
   for (int k = nd; k < n; ++k) J_(k, k) = 1.0 / L_(k, k);
-  // J = J0 Op_0 ... Op_{T-1}.
-  j_ready_ = true;  // pushRotation below applies to J_
+  // J = J0 Op_0 ... Op_{T-1} (only J: a recorded rotation has been applied to gw_ already).
   for (int o = 0; o < n_ops_; ++o) {
     const Op& op = ops_[static_cast<std::size_t>(o)];
     const int k = op.k;
     if (op.slot < 0) {
-      pushRotation(k, op.a, op.b);
+      rotateJ(k, op.a, op.b);
       continue;
     }
     const int rest = n - k;
@@ -412,6 +417,7 @@ void QpSolver<NMax, MMax>::materializeJ() {
       J_.block(0, k, n, rest).applyHouseholderOnTheRight(P_.col(op.slot).segment(k + 1, rest - 1), op.a, w_.data());
     if (op.flip < 0) J_.col(k).head(n) = -J_.col(k).head(n);
   }
+  j_ready_ = true;
 }
 
 template <int NMax, int MMax>
