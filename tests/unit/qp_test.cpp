@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "ramo/core/qp/qp.hpp"
 #include "support/qp_kkt.hpp"
@@ -377,6 +378,41 @@ TEST(Qp, CrashStartOnRandomDegenerateProblems) {
 // by one and their rotations overflow the op list (6 NMax ops) mid-way, so J is formed
 // explicitly while the drops go on (QpSolution::explicit_j). The answer must be the cold
 // one, with KKT residuals at rounding level.
+// The cap bounds every active-set change: the crash's adds and the set-up drops of wrong-
+// signed multipliers (warm or crash) too. Caps from 1 to past the need, on the bench's
+// controller sequence, cold and warm: never more iterations than the cap, and whatever the
+// cap, the status is usable (optimal with a KKT point, or the iteration limit).
+TEST(Qp, IterationCapBoundsTheSetUpDropsToo) {
+  using P40 = qp::QpProblem<40, 64>;
+  using S40 = qp::QpSolver<40, 64>;
+  using X40 = qp::QpSolution<40, 64>;
+  std::vector<P40> seq;
+  ASSERT_TRUE(test::controllerSequence(40, test::kBenchSequenceSeed, seq));
+  auto solver = std::make_unique<S40>();
+  auto sol = std::make_unique<X40>();
+  int capped_with_drops = 0;
+  for (const bool warm : {false, true}) {
+    for (int cap = 1; cap <= 64; cap += 3) {
+      solver->settings.max_iterations = cap;
+      solver->settings.warm_start = warm;
+      solver->resetWarmStart();
+      for (std::size_t k = 0; k < seq.size(); ++k) {
+        // Warm runs: jump over 8 problems so the remembered set is stale and gets drops.
+        const P40& p = seq[warm ? (k * 9) % seq.size() : k];
+        const QpStatus st = solver->solve(p, *sol);
+        ASSERT_TRUE(qp::usable(st)) << "cap " << cap << " problem " << k;
+        ASSERT_LE(sol->iterations, cap) << "cap " << cap << " problem " << k << (warm ? " warm" : " cold");
+        if (st == QpStatus::kOptimal) {
+          EXPECT_LE(test::kktResiduals(p, *sol).max(), 1e-9) << "cap " << cap << " problem " << k;
+        } else if (sol->crash_guess > 0 && sol->crash_guess < cap) {
+          ++capped_with_drops;  // the cap fell inside the set-up drops or the dual iteration
+        }
+      }
+    }
+  }
+  EXPECT_GT(capped_with_drops, 0);
+}
+
 TEST(Qp, WarmDropsPastTheOpListCapacityFormJAndKeepTheAnswer) {
   using P40 = qp::QpProblem<40, 64>;
   using S40 = qp::QpSolver<40, 64>;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Householder>
 #include <Eigen/Jacobi>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -890,6 +891,8 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     }
   } else if (settings.crash_sweeps > 0 && q_ == 0) {
     sol.crash_guess = crash(p);
+    // The rebuild after the set-up drops relies on this: op k is the reflection of column k.
+    assert(j_ready_ || (n_ops_ == q_ && n_refl_ == q_));
   }
   iter += sol.crash_guess;  // the crash's adds are active-set changes (the warm re-adds are not)
   // J' g and the multipliers of the working set; the point once the drops are done.
@@ -906,6 +909,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   // the guess's reflections plus every drop's rotations.
   defer_q_ = sol.crash_guess > 0 && !j_ready_;
   bool dropped = false;
+  bool setup_capped = false;  // the cap was reached with wrong-signed multipliers left
   int untouched = q_;  // leading columns of R (and reflections) no drop has moved
   while (q_ > n_eq_active) {
     int worst = -1;
@@ -918,6 +922,10 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       }
     }
     if (worst < 0) break;
+    if (iter >= settings.max_iterations) {
+      setup_capped = true;  // a drop is an active-set change: the cap bounds these too
+      break;
+    }
     if (worst < untouched) untouched = worst;
     dropActive(worst);
     ++iter;
@@ -954,12 +962,17 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       int worst = -1;
       double umin = 0.0;
       for (int k = 0; k < q_; ++k) {
+        if (state_[active_[k]] == kEquality) continue;
         if (u_[k] < umin) {
           umin = u_[k];
           worst = k;
         }
       }
       if (worst < 0) break;
+      if (iter >= settings.max_iterations) {
+        setup_capped = true;
+        break;
+      }
       dropActive(worst);
       ++iter;
       if (j_ready_) {
@@ -994,7 +1007,11 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
       best_viol = viol;
       best_x_.head(n) = x_.head(n);
     }
-    if (cp < 0) break;  // optimal
+    if (cp < 0) {
+      // Optimal, unless the cap stopped the set-up drops with a negative multiplier left.
+      if (setup_capped) status = QpStatus::kIterationLimit;
+      break;
+    }
     if (iter >= settings.max_iterations) {
       status = QpStatus::kIterationLimit;
       break;
