@@ -197,6 +197,7 @@ class QpSolver {
   void dropActive(int pos);
   void solveActiveSet(const Problem& p);                   // x_, u_ from J, R, active set
   [[nodiscard]] int mostViolated(const Problem& p, double& viol, int& sign);
+  [[nodiscard]] int mostNegativeMultiplier() const;       // set-up drops: position, -1 if none
   int crash(const Problem& p);                             // cold-start guess as a blocked QR; its size
   void finish(const Problem& p, Solution& sol, const VecN& x);
   void remember();

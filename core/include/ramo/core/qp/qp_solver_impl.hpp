@@ -605,6 +605,21 @@ int QpSolver<NMax, MMax>::mostViolated(const Problem& p, double& viol, int& sign
 }
 
 template <int NMax, int MMax>
+int QpSolver<NMax, MMax>::mostNegativeMultiplier() const {
+  // Position of the most negative inequality multiplier in the working set; -1 if none.
+  int worst = -1;
+  double umin = 0.0;
+  for (int k = 0; k < q_; ++k) {
+    if (state_[active_[k]] == kEquality) continue;
+    if (u_[k] < umin) {
+      umin = u_[k];
+      worst = k;
+    }
+  }
+  return worst;
+}
+
+template <int NMax, int MMax>
 int QpSolver<NMax, MMax>::crash(const Problem& p) {
   // Cold-start guess of the active set: a few sweeps of Hildreth's dual coordinate descent
   // (min over lam of the dual of the QP, one multiplier at a time, clipped to its sign) in
@@ -912,15 +927,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
   bool setup_capped = false;  // the cap was reached with wrong-signed multipliers left
   int untouched = q_;  // leading columns of R (and reflections) no drop has moved
   while (q_ > n_eq_active) {
-    int worst = -1;
-    double umin = 0.0;
-    for (int k = 0; k < q_; ++k) {
-      if (state_[active_[k]] == kEquality) continue;
-      if (u_[k] < umin) {
-        umin = u_[k];
-        worst = k;
-      }
-    }
+    const int worst = mostNegativeMultiplier();
     if (worst < 0) break;
     if (iter >= settings.max_iterations) {
       setup_capped = true;  // a drop is an active-set change: the cap bounds these too
@@ -959,15 +966,7 @@ QpStatus QpSolver<NMax, MMax>::solve(const Problem& p, Solution& sol) {
     solveBlocked(p);
     // Rounding could leave a tiny negative multiplier: the ordinary drops (rarely any).
     while (q_ > n_eq_active) {
-      int worst = -1;
-      double umin = 0.0;
-      for (int k = 0; k < q_; ++k) {
-        if (state_[active_[k]] == kEquality) continue;
-        if (u_[k] < umin) {
-          umin = u_[k];
-          worst = k;
-        }
-      }
+      const int worst = mostNegativeMultiplier();
       if (worst < 0) break;
       if (iter >= settings.max_iterations) {
         setup_capped = true;
