@@ -163,6 +163,17 @@ void Application<D>::safeStop(std::uint32_t reason) {
 }
 
 template <class D>
+HoldReason Application<D>::blockedReason() const {
+  const auto& cfg = task_->config;
+  const double near = cfg.d_th + 0.01;
+  if (out_.min_tool_distance < near) return HoldReason::kBlockedTool;
+  if (out_.min_skin_distance < 0.15) return HoldReason::kBlockedSkin;
+  if (out_.faults.has(Fault::kJointLimit)) return HoldReason::kBlockedJointLimit;
+  if (out_.min_traj_distance < near) return HoldReason::kBlockedPath;
+  return HoldReason::kNoProgress;
+}
+
+template <class D>
 void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
   // Timing (FirmwareOptions::clock_ns): a branch per mark when off, a clock read when on.
   std::int64_t (*const clock)() = clock_ns_;
@@ -287,11 +298,26 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
         break;
       }
       if (!in_.object_known) {
-        if (state_ != SupervisorState::kHold) {
+        if (state_ != SupervisorState::kHold || hold_reason_ != HoldReason::kPerceptionStale) {
           enter(SupervisorState::kHold);
+          hold_reason_ = HoldReason::kPerceptionStale;
           stale_since_ns_ = now_ns;
         } else if (static_cast<double>(now_ns - stale_since_ns_) * 1e-9 > options_.hold_timeout_s) {
           safeStop(fw_fault::kPerceptionStale);
+          break;
+        }
+      } else if (out_.stalled && !out_.goal_reached) {
+        // No progress over the controller's stall window: Hold as blocked, with the reason,
+        // still stepping (the approach resumes by itself when the way clears). A re-plan by
+        // restarting the task from here was tried and measured worse: it runs the whole
+        // s-profile again from s = 0 however short the remaining path (D: +7 s).
+        if (state_ != SupervisorState::kHold || hold_reason_ == HoldReason::kPerceptionStale) {
+          enter(SupervisorState::kHold);
+          hold_reason_ = blockedReason();
+          blocked_since_ns_ = now_ns;
+        } else if (options_.blocked_timeout_s > 0.0 &&
+                   static_cast<double>(now_ns - blocked_since_ns_) * 1e-9 > options_.blocked_timeout_s) {
+          safeStop(fw_fault::kBlocked);
           break;
         }
       } else if (state_ == SupervisorState::kHold) {

@@ -18,6 +18,19 @@ const char* toString(SupervisorState s) {
   return "?";
 }
 
+const char* toString(HoldReason r) {
+  switch (r) {
+    case HoldReason::kNone: return "";
+    case HoldReason::kPerceptionStale: return "perception stale";
+    case HoldReason::kBlockedTool: return "blocked: obstacle at the tool";
+    case HoldReason::kBlockedPath: return "blocked: obstacle on the path ahead";
+    case HoldReason::kBlockedSkin: return "blocked: person near the skin";
+    case HoldReason::kBlockedJointLimit: return "blocked: joint at its limit";
+    case HoldReason::kNoProgress: return "blocked: no progress";
+  }
+  return "?";
+}
+
 const char* fwFaultText(std::uint32_t bit) {
   switch (bit) {
     case fw_fault::kDriveFault: return "drive fault";
@@ -30,6 +43,7 @@ const char* fwFaultText(std::uint32_t bit) {
     case fw_fault::kSignal: return "stop signal";
     case fw_fault::kStartUp: return "drive start-up";
     case fw_fault::kTaskStart: return "task start refused";
+    case fw_fault::kBlocked: return "approach blocked";
     default: return "?";
   }
 }

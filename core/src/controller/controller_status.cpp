@@ -10,6 +10,7 @@ const char* toString(ControllerStatus s) {
     case ControllerStatus::kBadSkinCell: return "a skin cell is on a body outside the chain or has a bad distance";
     case ControllerStatus::kNotConfigured: return "controller not configured";
     case ControllerStatus::kNonFiniteStart: return "start() got a non-finite joint position or object pose";
+    case ControllerStatus::kBadGoal: return "start(): the goal pose on the manifold is not finite";
   }
   return "unknown controller status";
 }

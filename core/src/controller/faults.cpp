@@ -15,6 +15,7 @@ const char* toString(Fault f) {
     case Fault::kJointLimit: return "joint at position limit";
     case Fault::kStalled: return "approach stalled";
     case Fault::kNotStarted: return "controller not started";
+    case Fault::kBadTask: return "non-finite goal or refused constraint row";
   }
   return "unknown fault";
 }

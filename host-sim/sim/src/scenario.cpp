@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ramo/config/yaml_reader.hpp"
+#include "scenario_parse.hpp"
 
 namespace ramo::sim {
 
@@ -28,6 +29,32 @@ const char* toString(FaultKind k) {
 }
 
 const char* toString(Outcome o) { return o == Outcome::kGoalReached ? "goal_reached" : "safe_stop"; }
+
+void parseExpected(const config::YamlReader& r, const YAML::Node& n, double duration_s, Expected& out) {
+  r.allowKeys(n, {"outcome", "min_clearance", "max_time", "faults"}, "expected");
+  const YAML::Node o = r.required(n, "outcome", "expected");
+  const std::string v = r.text(o, "expected.outcome");
+  if (v == "goal_reached") {
+    out.outcome = Outcome::kGoalReached;
+  } else if (v == "safe_stop") {
+    out.outcome = Outcome::kSafeStop;
+  } else {
+    r.fail(o, "expected.outcome: '" + v + "' is not one of goal_reached, safe_stop");
+  }
+  out.min_clearance_m.reset();
+  out.max_time_s.reset();
+  out.faults.clear();
+  if (n["min_clearance"]) out.min_clearance_m = r.number(n["min_clearance"], "expected.min_clearance");
+  if (n["max_time"]) {
+    out.max_time_s = r.positive(n["max_time"], "expected.max_time");
+    if (*out.max_time_s > duration_s) r.fail(n["max_time"], "expected.max_time: longer than the scenario's duration");
+  }
+  if (n["faults"]) {
+    const YAML::Node f = n["faults"];
+    if (!f.IsSequence()) r.fail(f, "expected.faults: a list of fault names");
+    for (std::size_t i = 0; i < f.size(); ++i) out.faults.push_back(r.text(f[i], "expected.faults"));
+  }
+}
 
 namespace {
 
@@ -371,28 +398,7 @@ class Loader {
     }
   }
 
-  void expected(const YAML::Node& n, Scenario& s) const {
-    r_.allowKeys(n, {"outcome", "min_clearance", "max_time", "faults"}, "expected");
-    const YAML::Node o = r_.required(n, "outcome", "expected");
-    const std::string v = r_.text(o, "expected.outcome");
-    if (v == "goal_reached") {
-      s.expected.outcome = Outcome::kGoalReached;
-    } else if (v == "safe_stop") {
-      s.expected.outcome = Outcome::kSafeStop;
-    } else {
-      r_.fail(o, "expected.outcome: '" + v + "' is not one of goal_reached, safe_stop");
-    }
-    if (n["min_clearance"]) s.expected.min_clearance_m = r_.number(n["min_clearance"], "expected.min_clearance");
-    if (n["max_time"]) {
-      s.expected.max_time_s = r_.positive(n["max_time"], "expected.max_time");
-      if (*s.expected.max_time_s > s.duration_s) r_.fail(n["max_time"], "expected.max_time: longer than the scenario's duration");
-    }
-    if (n["faults"]) {
-      const YAML::Node f = n["faults"];
-      if (!f.IsSequence()) r_.fail(f, "expected.faults: a list of fault names");
-      for (std::size_t i = 0; i < f.size(); ++i) s.expected.faults.push_back(r_.text(f[i], "expected.faults"));
-    }
-  }
+  void expected(const YAML::Node& n, Scenario& s) const { parseExpected(r_, n, s.duration_s, s.expected); }
 
   YamlReader r_;
   std::filesystem::path dir_;

@@ -30,9 +30,14 @@ Pose objectPoseAt(const Pose& start, const std::vector<ObjectMove>& moves, doubl
   for (const ObjectMove& m : moves) {
     if (t < m.t) break;
     const double a = m.duration > 0.0 ? std::min(1.0, (t - m.t) / m.duration) : 1.0;
+    Pose end = m.pose;
+    if (m.relative) {
+      end.p = cur.p + m.pose.p;
+      end.R = m.pose.R * cur.R;
+    }
     Pose next;
-    next.p = (1.0 - a) * cur.p + a * m.pose.p;
-    const Eigen::Quaterniond q0(cur.R), q1(m.pose.R);
+    next.p = (1.0 - a) * cur.p + a * end.p;
+    const Eigen::Quaterniond q0(cur.R), q1(end.R);
     next.R = q0.slerp(a, q1).toRotationMatrix();
     cur = next;
   }

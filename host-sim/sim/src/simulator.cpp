@@ -260,7 +260,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     }
   }
   // Object: pose and solid.
-  const Pose object0 = sc.object_pose ? *sc.object_pose : task->object_pose;
+  Pose object0 = sc.object_pose ? *sc.object_pose : task->object_pose;
+  object0.p += sc.object_offset;
+  object0.R = so3::exp(Vec3(0.0, 0.0, sc.object_yaw)) * object0.R;
   Shape object_shape;
   Pose object_local;
   if (sc.object_shape) {
@@ -394,7 +396,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     for (int i = 0; i < kT; ++i) csv.str(("chi_tool_" + tool_dof_names[static_cast<std::size_t>(i)]).c_str());
     for (const char* c : {"tool_x", "tool_y", "tool_z", "f_lm_x", "f_lm_y", "f_lm_z", "goal_position_error",
                           "goal_orientation_error", "min_tool_distance", "min_traj_distance", "min_skin_distance",
-                          "clearance", "qp_status", "qp_iterations", "state"}) {
+                          "clearance", "qp_status", "qp_iterations", "state", "tracking_error", "sigma_min",
+                          "damping", "obstacle_rate", "stalled"}) {
       csv.str(c);
     }
     csv.endLine();
@@ -420,7 +423,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   for (int j = 0; j < kJ; ++j) q_plant[j] = plant.positionRad(names[static_cast<std::size_t>(j)]);  // quantised to counts
   VecJ q_prev = q_plant;
   double min_clearance = kInf, min_skin_true = kInf, min_skin_ctl = kInf, max_v_ratio = 0.0;
-  int fallbacks = 0, skin_rows_max = 0;
+  int fallbacks = 0, skin_rows_max = 0, stall_events = 0;
+  double max_chi_lm = 0.0;
+  bool was_stalled = false;
   std::uint64_t skin_frames = 0, cloud_frames = 0;
   std::int64_t done_at = -1, stop_at = -1;
   std::vector<bool> fault_done(sc.faults.size(), false);
@@ -564,6 +569,13 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       if (out.fallback) ++fallbacks;
       if (std::isfinite(out.min_skin_distance)) min_skin_ctl = std::min(min_skin_ctl, out.min_skin_distance);
       skin_rows_max = std::max(skin_rows_max, out.skin_rows);
+      max_chi_lm = std::max(max_chi_lm, out.chi.template segment<kM>(Ctl::kIdxLm).cwiseAbs().maxCoeff());
+      if (out.stalled && !was_stalled) ++stall_events;
+      was_stalled = out.stalled;
+    }
+    if (k % 10 == 0) {
+      res.tool_path_t.push_back(t_after);
+      res.tool_path.push_back(kin.tool.p);
     }
     if (st == firmware::SupervisorState::kDone && done_at < 0) done_at = k;
     if ((st == firmware::SupervisorState::kSafeStop || st == firmware::SupervisorState::kQuickStop ||
@@ -594,6 +606,11 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       csv.str(qp::toString(out.qp_status));
       csv.integer(out.qp_iterations);
       csv.str(firmware::toString(st));
+      csv.num(out.tracking_error);
+      csv.num(out.sigma_min);
+      csv.num(out.damping);
+      csv.num(out.obstacle_rate);
+      csv.integer(out.stalled ? 1 : 0);
       csv.endLine();
     }
     // Report data.
@@ -751,6 +768,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   res.min_clearance_m = min_clearance;
   res.max_joint_velocity_ratio = max_v_ratio;
   res.qp_fallbacks = fallbacks;
+  res.max_chi_lm = max_chi_lm;
+  res.stall_events = stall_events;
+  res.hold_reason = firmware::toString(app.holdReason());
   res.max_step_us = static_cast<double>(app.stats().worst_compute_ns) / 1000.0;
   const std::string fault_text = faultList(app.faults(), res.faults);
   res.final_state = firmware::toString(app.state());
@@ -803,6 +823,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       {"min_clearance_m", numOrNull(res.min_clearance_m)},
       {"max_joint_velocity_ratio", res.max_joint_velocity_ratio},
       {"qp_fallbacks", res.qp_fallbacks},
+      {"max_chi_lm", res.max_chi_lm},
+      {"stall_events", res.stall_events},
+      {"hold_reason", res.hold_reason},
       {"cycles", res.cycles},
       {"max_step_us", res.max_step_us},
       {"faults", res.faults},

@@ -40,6 +40,11 @@ struct FirmwareOptions {
   int quick_stop_cycles = 10;         ///< cycles of CiA 402 quick stop after standstill, before disable
   int disable_timeout_cycles = 200;   ///< give up waiting for the drives to report disabled
   bool start_when_ready = true;       ///< Ready -> Approach as soon as perception is fresh
+  /// The controller's stall monitor (no progress over its window) -> Hold as blocked, with
+  /// the reason (holdReason()), still stepping, until progress resumes; blocked longer than
+  /// this -> safe stop (kBlocked). 0: hold as long as it takes.
+  double blocked_timeout_s = 0.0;
+
   /// SIGINT/SIGTERM flag (signals.hpp); set -> safe stop and a clean exit. May be null.
   const std::atomic<bool>* stop_flag = nullptr;
   /// Print the cycle statistics to stderr between cycles when set (SIGUSR1); cleared after. May be null.
@@ -110,6 +115,9 @@ class Application {
 
   [[nodiscard]] SupervisorState state() const { return state_; }
   [[nodiscard]] std::uint32_t faults() const { return faults_; }
+  /// Why the supervisor holds (or last held) the approach.
+  [[nodiscard]] HoldReason holdReason() const { return hold_reason_; }
+
   [[nodiscard]] const CycleStats& stats() const { return stats_; }
   [[nodiscard]] std::uint64_t cycles() const { return cycle_; }
   [[nodiscard]] double period() const { return dt_; }
@@ -146,6 +154,7 @@ class Application {
   void safeStop(std::uint32_t reason);
   std::uint32_t driveFaults();
   void rateLimit(const VecJ& v_wanted);
+  [[nodiscard]] HoldReason blockedReason() const;
 
   std::unique_ptr<config::Task<D>> task_;
   std::unique_ptr<Ctl> ctl_;
@@ -170,6 +179,8 @@ class Application {
   bool commanding_ = false;
   bool have_prev_q_ = false;
   std::int64_t stale_since_ns_ = -1;
+  std::int64_t blocked_since_ns_ = -1;
+  HoldReason hold_reason_ = HoldReason::kNone;
 
   VecJ q_ = VecJ::Zero(), qd_ = VecJ::Zero(), q_prev_ = VecJ::Zero();
   VecJ target_ = VecJ::Zero(), target_v_ = VecJ::Zero();

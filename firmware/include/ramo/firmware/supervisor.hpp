@@ -11,13 +11,25 @@ enum class SupervisorState : std::uint8_t {
   kEnable,     ///< CiA 402 enable sequence 0x06 -> 0x07 -> 0x0F
   kReady,      ///< every drive Operation enabled, holding; waiting for perception to start the task
   kApproach,   ///< the RAMo task: Controller::start, then Controller::step every cycle
-  kHold,       ///< perception stale: the controller's hold, standing still, drives enabled
+  kHold,       ///< the approach held: perception stale (the controller's stop) or blocked (still stepping); HoldReason says which
   kDone,       ///< goal reached: holding the last target
   kSafeStop,   ///< decelerating every joint to standstill within its limits
   kQuickStop,  ///< standstill reached: CiA 402 quick stop for a few cycles
   kStopped,    ///< drives disabled; terminal
 };
 [[nodiscard]] const char* toString(SupervisorState s);
+
+/// Why the supervisor is (or last was) in Hold.
+enum class HoldReason : std::uint8_t {
+  kNone,             ///< never held
+  kPerceptionStale,  ///< no fresh object pose: the controller's hold (standing still)
+  kBlockedTool,      ///< no progress, an obstacle at the tool hull's threshold
+  kBlockedPath,      ///< no progress, an obstacle on the path ahead (trajectory hull)
+  kBlockedSkin,      ///< no progress, a person near a skin cell
+  kBlockedJointLimit,///< no progress, a joint at its limit
+  kNoProgress,       ///< no progress and none of the above near (e.g. the goal out of reach)
+};
+[[nodiscard]] const char* toString(HoldReason r);
 
 /// Why the supervisor went to safe stop (bit set, several may be set).
 namespace fw_fault {
@@ -31,7 +43,8 @@ constexpr std::uint32_t kWatchdog = 1u << 6;          ///< a wake-up later than 
 constexpr std::uint32_t kSignal = 1u << 7;            ///< SIGINT / SIGTERM (or a stop request)
 constexpr std::uint32_t kStartUp = 1u << 8;           ///< drive start-up failed (boot / SDO / enable timeout, SDO abort)
 constexpr std::uint32_t kTaskStart = 1u << 9;         ///< Controller::start refused the measured state
-constexpr int kCount = 10;
+constexpr std::uint32_t kBlocked = 1u << 10;          ///< held as blocked longer than FirmwareOptions::blocked_timeout_s
+constexpr int kCount = 11;
 }  // namespace fw_fault
 /// Name of one fw_fault bit.
 [[nodiscard]] const char* fwFaultText(std::uint32_t bit);

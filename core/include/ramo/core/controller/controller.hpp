@@ -58,6 +58,19 @@ struct ConstraintGains {
   double k_traj = 8.0, w_traj = 10.0;  ///< 7 trajectory-hull distances
   double k_skin = 2.0, w_skin = 100.0; ///< 8 skin proximity (not in Table I; ours)
   double regularisation = 1e-4;   ///< mu on qdot and chidot (keeps H positive definite)
+  // Beyond the paper (docs/controller.md, "Robustness"):
+  /// PPCA latent prior N(0, I) on chi_lm as a soft row chidot_lm = -k_prior chi_lm (w_prior),
+  /// and hard bounds |chi_lm,i| <= latent_bound (prior standard deviations).
+  double k_prior = 0.5, w_prior = 0.02;
+  double latent_bound = 3.0;
+  /// Safety layer under the tool-hull rows: below d_th the row tightens to
+  /// ddot >= -k_safe (d - d_safe) - (obstacle closing rate) and its weight rises from
+  /// w_tool (at d_th) to w_safe (at d_safe = safe_fraction * d_th): the hull is kept out of
+  /// contact whenever the joint bounds leave a way out.
+  double k_safe = 10.0, w_safe = 1e4, safe_fraction = 0.5;
+  /// Singularity robustness: damping on qdot, weight w6 * lambda^2 with
+  /// lambda^2 = damping_max^2 (1 - (sigma_min / damping_zone)^2) below damping_zone.
+  double damping_max = 0.04, damping_zone = 0.04;
 };
 
 /// One proximity cell of the skin: a frame on a chain body whose +z axis is the sensing
@@ -87,8 +100,28 @@ struct ControllerConfig {
   VecJ joint_acceleration = VecJ::Constant(5.0);  ///< rad/s^2 (deceleration for stops and limits)
   double goal_position_tol = 1e-3;     ///< m, monitor "goal reached"
   double goal_orientation_tol = 0.01;  ///< rad
-  double stall_timeout = 2.0;          ///< s without progress of s -> monitor "stalled"
-  double stall_progress = 1e-3;        ///< progress of s counted as progress
+  /// Stall monitor, judged over windows of stall_timeout: stalled when s advanced by less
+  /// than stall_fraction of what the profile asked and the goal error shrank by less than
+  /// stall_fraction of itself (a crawl counts as a stall); cleared by a window with progress.
+  double stall_timeout = 2.0;          ///< s, the window
+  double stall_fraction = 0.2;
+  /// Obstacle motion from the point cloud (eq. 12's -de/dt for the tool-hull rows): the
+  /// closing rate of each tool sphere's distance between cloud frames at a fixed sphere
+  /// position, low-pass filtered with this factor per frame, limited to obstacle_rate_max.
+  /// A static surface re-sampled by the camera shows an apparent rate of a few cm/s (the
+  /// nearest sample changes from frame to frame), hence the dead band: only a closing rate
+  /// beyond it is fed forward, less the band.
+  double obstacle_rate_filter = 0.3;
+  double obstacle_rate_deadband = 0.02;  ///< m/s
+  double obstacle_rate_max = 1.0;        ///< m/s
+  /// The object's velocity is estimated from successive perceived poses (a new pose
+  /// within object_pose_gap of the last one), low-pass filtered with this factor per pose;
+  /// no new pose for object_pose_gap -> at rest.
+  double object_rate_filter = 0.5;
+  double object_pose_gap = 0.1;        ///< s
+  /// An extra trajectory-hull instance at s = 1 (the goal region; its rows move chi_traj and
+  /// chi_am, i.e. the goal on the manifold, away from obstacles there).
+  bool goal_instance = true;
   collision::SphereHull<D::kToolHullSpheres> tool_hull;   ///< on the tool (task) frame
   collision::SphereHull<D::kTrajHullSpheres> traj_hull;   ///< on the frames of the H instances
   std::array<double, static_cast<std::size_t>(D::kBumps)> instance_s{};  ///< s of the H instances
@@ -146,6 +179,7 @@ struct ControllerOutputs {
   double v_s = 0.0;               ///< the profile's desired sdot, 1/s
   Pose tool;                      ///< task frame (measured q)
   Vec3 p_f = Vec3::Zero();        ///< f_p(s, chi_traj), world
+  Vec3 object_velocity = Vec3::Zero();  ///< the object's estimated velocity, m/s (fed forward)
   Vec3 f_lm = Vec3::Zero();       ///< f_lm(s, chi_lm), world (undeformed)
   Pose goal;                      ///< Gamma_G(chi_am)
   double goal_position_error = 0.0;     ///< |p_tool - p_G|, m
@@ -154,6 +188,9 @@ struct ControllerOutputs {
   double min_tool_distance = std::numeric_limits<double>::infinity();  ///< m, over rows kept
   double min_traj_distance = std::numeric_limits<double>::infinity();  ///< m
   double min_skin_distance = std::numeric_limits<double>::infinity();  ///< m, valid cells
+  double obstacle_rate = 0.0;     ///< m/s, the fastest closing rate fed forward (<= 0)
+  double sigma_min = 0.0;         ///< smallest singular value of the tool Jacobian
+  double damping = 0.0;           ///< lambda^2 of the singularity damping this cycle
   int distance_rows = 0;          ///< constraint-7 rows in this QP
   int distance_candidates = 0;    ///< distances within influence before the row cap
   int skin_rows = 0;
@@ -180,6 +217,8 @@ enum class RowFamily : std::uint8_t {
   kToolDistance,       ///< 7, eq. (21)
   kTrajDistance,       ///< 7, eq. (22)
   kSkin,               ///< 8
+  kLatentPrior,        ///< ours: chi_lm towards the PPCA prior mean 0
+  kDamping,            ///< ours: singularity damping of qdot (value: lambda^2)
 };
 
 /// One row as it entered the QP: the task expression's value e, its gain k, and its
@@ -206,6 +245,7 @@ enum class [[nodiscard]] ControllerStatus : int {
   kBadSkinCell = -2,      ///< a skin cell on a body outside the chain
   kNotConfigured = -3,
   kNonFiniteStart = -4,   ///< start() got non-finite q or object pose
+  kBadGoal = -5,          ///< start(): the goal pose on the manifold is not finite (e.g. an absurd surface size)
 };
 [[nodiscard]] const char* toString(ControllerStatus s);
 
@@ -263,7 +303,7 @@ class Controller {
   [[nodiscard]] const Problem& lastProblem() const { return problem_; }
   [[nodiscard]] Solver& solver() { return solver_; }
   [[nodiscard]] bool started() const { return started_; }
-  static constexpr int kLogCapacity = 16 + 2 * kH + D::kMaxDistanceRows + D::kSkinCells + manifold::kMaxNonlinearBounds + kAm;
+  static constexpr int kLogCapacity = 16 + 2 * kH + D::kMaxDistanceRows + D::kSkinCells + manifold::kMaxNonlinearBounds + kAm + kM + kJ;
   using Log = RowLog<kV, kLogCapacity>;
   /// Rows of the last step() when config.record_rows is set.
   [[nodiscard]] const Log& rows() const { return log_; }
@@ -278,6 +318,7 @@ class Controller {
     double distance = 0.0;
     Eigen::Matrix<double, 1, kV> row;  ///< over [qdot, chidot]
     bool tool = true;
+    double rate = 0.0;  ///< m/s, the obstacle's closing rate (<= 0), fed forward
   };
   using RowV = Eigen::Matrix<double, 1, kV>;
 
@@ -291,7 +332,21 @@ class Controller {
     r.coeffs = coeffs;
   }
   void evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const;
-  void addDistanceCandidate(double d, const RowV& row, bool tool);
+  void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
+  double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
+  void addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& out);
+  void updateStallMonitor(double t, double v_s, Outputs& out);
+  void trackObject(const Inputs& in);
+  /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.
+  [[nodiscard]] Vec3 frameVelocity(const Vec3& p, const Pose& object) const {
+    if (!config_.model_in_object_frame) return Vec3::Zero();
+    return object_v_ + object_w_.cross(p - object.p);
+  }
+  /// Keeps the first builder error of the cycle (every row and bound must enter the QP).
+  void status(qp::BuildStatus st, Outputs& /*out*/) {
+    if (st != qp::BuildStatus::kOk && build_error_ == qp::BuildStatus::kOk) build_error_ = st;
+  }
+  qp::BuildStatus build_error_ = qp::BuildStatus::kOk;
   void collectToolHull(const Inputs& in);
   void collectTrajectoryHull(const Inputs& in);
   void fallbackCommand(const Inputs& in, Outputs& out);
@@ -311,7 +366,25 @@ class Controller {
   double v_s_ = 0.0;  ///< the profile's desired sdot of the last cycle
   Pose model_frame_;  ///< world <- model
   traj::OrientationProfile orientation_;
-  double last_progress_t_ = 0.0, last_progress_s_ = 0.0;
+  // The object's motion from perception (eq. 12's -de/dt for constraints 3, 6 and the
+  // trajectory hull): a filtered difference of the perceived poses.
+  Pose last_object_;
+  double last_object_t_ = 0.0;
+  bool have_object_ = false;
+  Vec3 object_v_ = Vec3::Zero(), object_w_ = Vec3::Zero();  ///< m/s, rad/s (world)
+  // Stall monitor (checkpoints every stall_timeout).
+  double stall_check_t_ = 0.0, stall_check_s_ = 0.0, stall_check_goal_ = 0.0;
+  double expected_progress_ = 0.0;  ///< integral of v_s dt since the checkpoint
+  bool stalled_ = false;
+  /// Per tool-hull sphere: the nearest cloud point of the last frame and the filtered
+  /// closing rate of its distance from the obstacle's motion.
+  struct SphereTrack {
+    std::uint64_t stamp = 0;
+    bool valid = false;
+    Vec3 point = Vec3::Zero();
+    double rate = 0.0;  ///< m/s
+  };
+  std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres)> tracks_{};
 
   // Per-cycle scratch.
   ChainData<kJ> kin_;

@@ -33,6 +33,14 @@ ControllerStatus Controller<D>::configure(const Chain<kJ>& chain, const Model& m
   for (double w : ws) {
     if (!(w > 0.0) || !std::isfinite(w)) return ControllerStatus::kBadConfig;
   }
+  if (!(g.k_prior > 0.0) || !(g.w_prior >= 0.0) || !(g.latent_bound > 0.0) || !(g.k_safe > 0.0) || !(g.w_safe > 0.0) ||
+      !(g.safe_fraction >= 0.0 && g.safe_fraction < 1.0) || !(g.damping_max >= 0.0) || !(g.damping_zone > 0.0) ||
+      !(config.stall_fraction >= 0.0 && config.stall_fraction < 1.0) ||
+      !(config.obstacle_rate_filter > 0.0 && config.obstacle_rate_filter <= 1.0) || !(config.obstacle_rate_max >= 0.0) ||
+      !(config.obstacle_rate_deadband >= 0.0) || !(config.object_rate_filter > 0.0 && config.object_rate_filter <= 1.0) ||
+      !(config.object_pose_gap > 0.0)) {
+    return ControllerStatus::kBadConfig;
+  }
   if (!(config.dt > 0.0) || !(g.regularisation > 0.0) || !(config.profile.v_max > 0.0) ||
       !(config.profile.a_max > 0.0) || !(config.d_th >= 0.0) || !(config.influence > 0.0)) {
     return ControllerStatus::kBadConfig;
@@ -132,7 +140,10 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
     }
   }
   chi_.template segment<kAm>(kIdxAm) = am;
-  (void)manifold::goalPose(manifold_, in.object, am, goal_);
+  if (manifold::goalPose(manifold_, in.object, am, goal_) == manifold::ManifoldStatus::kNonFinite || !goal_.p.allFinite() ||
+      !goal_.R.allFinite()) {
+    return ControllerStatus::kBadGoal;
+  }
   orientation_.setTarget(goal_.R);
 
   // chi_lm: PPCA posterior mean (W'W + sigma^2 I)^-1 W' r for the two conditions
@@ -147,23 +158,38 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   Eigen::Matrix<double, 6, 1> r;
   r.template head<3>() = tool0.p - model_frame_ * p0.f;
   r.template tail<3>() = goal_.p - model_frame_ * p1.f;
-  const double sigma2 = std::max(model_.sigma2(), 1e-12);
+  // The observation noise of the two conditions is the model's own sigma^2, but at least
+  // (kStartConditionSigma)^2: with M = N - 1 the PPCA fit explains the demonstrations
+  // exactly (sigma^2 = 0) and the posterior would be plain least squares, free to leave the
+  // demonstrated space to meet a goal the demonstrations never went to.
+  constexpr double kStartConditionSigma = 0.01;  // m
+  const double sigma2 = std::max(model_.sigma2(), kStartConditionSigma * kStartConditionSigma);
   Eigen::Matrix<double, kM, kM> A = W.transpose() * W;
   A.diagonal().array() += sigma2;
-  chi_.template segment<kM>(kIdxLm) = A.ldlt().solve(W.transpose() * r);
+  const double bound = config_.gains.latent_bound;
+  chi_.template segment<kM>(kIdxLm) = A.ldlt().solve(W.transpose() * r).cwiseMax(-bound).cwiseMin(bound);
 
   chi_dot_.setZero();
   qd_cmd_ = in.qd;
   v_s_ = 0.0;
-  last_progress_t_ = in.t;
-  last_progress_s_ = 0.0;
+  stall_check_t_ = in.t;
+  stall_check_s_ = 0.0;
+  stall_check_goal_ = (tool0.p - goal_.p).norm();
+  expected_progress_ = 0.0;
+  stalled_ = false;
+  for (SphereTrack& tr : tracks_) tr = SphereTrack{};
+  last_object_ = in.object;
+  last_object_t_ = in.t;
+  have_object_ = true;
+  object_v_.setZero();
+  object_w_.setZero();
   solver_.resetWarmStart();
   started_ = true;
   return ControllerStatus::kOk;
 }
 
 template <class D>
-void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool) {
+void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool, double rate) {
   if (candidate_count_ >= static_cast<int>(candidates_.size())) {
     // Full: replace the farthest candidate if this one is nearer.
     int far = 0;
@@ -173,9 +199,9 @@ void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool) {
       }
     }
     if (candidates_[static_cast<std::size_t>(far)].distance <= d) return;
-    candidates_[static_cast<std::size_t>(far)] = DistanceCandidate{d, row, tool};
+    candidates_[static_cast<std::size_t>(far)] = DistanceCandidate{d, row, tool, rate};
   } else {
-    candidates_[static_cast<std::size_t>(candidate_count_++)] = DistanceCandidate{d, row, tool};
+    candidates_[static_cast<std::size_t>(candidate_count_++)] = DistanceCandidate{d, row, tool, rate};
   }
   if (tool) {
     min_tool_ = std::min(min_tool_, d);
@@ -196,11 +222,13 @@ void Controller<D>::collectToolHull(const Inputs& in) {
     ws.centre = kin_.tool * hull.spheres[k].centre;
     ws.radius = hull.spheres[k].radius;
     collision::Proximity prox;
-    if (in.cloud != nullptr && in.cloud->query(ws, reach, prox)) {
+    const bool near = in.cloud != nullptr && in.cloud->query(ws, reach, prox);
+    const double rate = trackSphere(i, in, ws, near ? &prox : nullptr);
+    if (near) {
       collision::distanceRowJoints(kin_, chain_, kJ, ws.centre, prox.gradient, rj);
       row.setZero();
       row.template head<kJ>() = rj;
-      addDistanceCandidate(prox.distance, row, true);
+      addDistanceCandidate(prox.distance, row, true, rate);
     }
     for (int o = 0; o < in.obstacle_count; ++o) {
       if (collision::distance(ws, in.obstacles[o], reach, prox)) {
@@ -214,16 +242,120 @@ void Controller<D>::collectToolHull(const Inputs& in) {
 }
 
 template <class D>
+double Controller<D>::trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws,
+                                  const collision::Proximity* prox) {
+  // The obstacle part of dd/dt at the sphere's current position, between two cloud frames:
+  // the new frame's distance against the old frame's nearest point seen from here
+  // (|c - p_old| - r: exact for a point, close for a surface patch). The robot's own motion
+  // does not enter (both distances are taken at the same c). Filtered over frames, limited;
+  // only a closing obstacle is fed forward (a receding one never lets the hull approach).
+  SphereTrack& tr = tracks_[static_cast<std::size_t>(sphere)];
+  if (prox == nullptr || in.cloud == nullptr) {
+    tr = SphereTrack{};
+    return 0.0;
+  }
+  const std::uint64_t stamp = in.cloud->stamp();
+  if (stamp != tr.stamp) {
+    const double gap = static_cast<double>(stamp - tr.stamp) * 1e-9;
+    if (tr.valid && stamp > tr.stamp && gap < 0.25) {
+      const double before = (ws.centre - tr.point).norm() - ws.radius;
+      const double lim = config_.obstacle_rate_max;
+      const double raw = std::clamp((prox->distance - before) / gap, -lim, lim);
+      tr.rate += config_.obstacle_rate_filter * (raw - tr.rate);
+    } else {
+      tr.rate = 0.0;
+    }
+    tr.stamp = stamp;
+    tr.point = prox->point;
+    tr.valid = true;
+  }
+  return std::min(tr.rate + config_.obstacle_rate_deadband, 0.0);
+}
+
+template <class D>
+void Controller<D>::addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& out) {
+  // Damped least squares in the QP (Nakamura / Chiaverini): near a singularity of the task
+  // Jacobian the follow rows would ask for unbounded joint speeds in the lost direction; a
+  // weight w6 lambda^2 on every qdot_j bounds them (the tool then lags in that direction
+  // instead of the joints swinging at their acceleration limits).
+  const ConstraintGains& g = config_.gains;
+  const int last = std::min(6, kJ) - 1;
+  const Eigen::JacobiSVD<typename Chain<kJ>::Jacobian> svd(Jt);
+  const double sigma = svd.singularValues()[last];
+  out.sigma_min = sigma;
+  double lambda2 = 0.0;
+  if (sigma < g.damping_zone) {
+    const double r = sigma / g.damping_zone;
+    lambda2 = g.damping_max * g.damping_max * (1.0 - r * r);
+  }
+  out.damping = lambda2;
+  if (!(lambda2 > 0.0)) return;
+  RowV row;
+  for (int j = 0; j < kJ; ++j) {
+    row.setZero();
+    row[j] = 1.0;
+    status(builder_.addSoftEquality(row, 0.0, g.w6 * lambda2), out);
+    logRow(RowFamily::kDamping, lambda2, 0.0, row);
+  }
+}
+
+template <class D>
+void Controller<D>::trackObject(const Inputs& in) {
+  const bool moved = !have_object_ || in.object.p != last_object_.p || in.object.R != last_object_.R;
+  if (!moved) {
+    if (in.t - last_object_t_ > config_.object_pose_gap) {
+      object_v_.setZero();
+      object_w_.setZero();
+    }
+    return;
+  }
+  const double gap = in.t - last_object_t_;
+  if (have_object_ && gap > 0.0 && gap <= config_.object_pose_gap) {
+    const double a = config_.object_rate_filter;
+    object_v_ += a * ((in.object.p - last_object_.p) / gap - object_v_);
+    object_w_ += a * (so3::log(in.object.R * last_object_.R.transpose()) / gap - object_w_);
+  } else {
+    object_v_.setZero();
+    object_w_.setZero();
+  }
+  last_object_ = in.object;
+  last_object_t_ = in.t;
+  have_object_ = true;
+}
+
+template <class D>
+void Controller<D>::updateStallMonitor(double t, double v_s, Outputs& out) {
+  expected_progress_ += v_s * config_.dt;
+  if (out.goal_reached) {
+    stalled_ = false;
+  } else if (t - stall_check_t_ >= config_.stall_timeout) {
+    const double s = chi_[kIdxS];
+    const double f = config_.stall_fraction;
+    const bool progressed = s - stall_check_s_ > f * expected_progress_ && expected_progress_ > 1e-9;
+    const bool closer = stall_check_goal_ - out.goal_position_error > f * stall_check_goal_;
+    stalled_ = !progressed && !closer;
+    stall_check_t_ = t;
+    stall_check_s_ = s;
+    stall_check_goal_ = out.goal_position_error;
+    expected_progress_ = 0.0;
+  }
+  out.stalled = stalled_;
+  if (stalled_) out.faults.set(Fault::kStalled);
+}
+
+template <class D>
 void Controller<D>::collectTrajectoryHull(const Inputs& in) {
   const double reach = config_.d_th + config_.influence;
   const auto& hull = config_.traj_hull;
   if (hull.count == 0) return;
   const double s_now = chi_[kIdxS];
   RowV row;
-  for (int h = 0; h < kH; ++h) {
-    const double sh = config_.instance_s[static_cast<std::size_t>(h)];
-    // An instance the tool has passed no longer shapes the motion.
-    if (sh < s_now) continue;
+  for (int h = 0; h < kH + 1; ++h) {
+    // H instances at their s, plus one at the goal (s = 1) when configured.
+    if (h == kH && !config_.goal_instance) break;
+    const double sh = h < kH ? config_.instance_s[static_cast<std::size_t>(h)] : 1.0;
+    // An instance the tool has passed (or reached) no longer shapes the motion.
+    if (sh < s_now || (h == kH && s_now >= 1.0)) continue;
     evaluateTrajectoryWorld(sh, inst_);
     const Mat3& Rf = inst_.orientation.R;
     // d(omega_f)/d(chi_am) at this instance: d_target * dw_dchi.
@@ -239,7 +371,8 @@ void Controller<D>::collectTrajectoryHull(const Inputs& in) {
         // c = f_p(s_h, chi_traj) + R_f(s_h) o: dc/dchi_traj = dp_dchi, dc/dchi_am = -[R_f o]x dw_am.
         row.template segment<kTraj>(kJ + kIdxLm) = prox.gradient.transpose() * inst_.position.dp_dchi;
         row.template segment<kAm>(kJ + kIdxAm) = -(prox.gradient.transpose() * so3::hat(arm) * dw_am);
-        addDistanceCandidate(prox.distance, row, false);
+        // The instance moves with a model in the object frame: dd/dt = grad . v_frame(c).
+        addDistanceCandidate(prox.distance, row, false, std::min(0.0, prox.gradient.dot(frameVelocity(ws.centre, in.object))));
       };
       collision::Proximity prox;
       if (in.cloud != nullptr && in.cloud->query(ws, reach, prox)) emit(prox);
@@ -282,6 +415,8 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.distance_rows = out.distance_candidates = out.skin_rows = 0;
   out.qp_iterations = 0;
   out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = std::numeric_limits<double>::infinity();
+  out.obstacle_rate = out.sigma_min = out.damping = 0.0;
+  build_error_ = qp::BuildStatus::kOk;
   if (!started_) {
     out.faults.set(Fault::kNotStarted);
     fallbackCommand(in, out);
@@ -304,10 +439,22 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   const double dt = config_.dt;
   const double s = chi_[kIdxS];
   const ChiAm am = chi_.template segment<kAm>(kIdxAm);
+  // A model that moves with the object follows it all the way (not only at start): the
+  // goal stays where the demonstrations ended relative to the object, inside the prior.
+  trackObject(in);
+  if (config_.model_in_object_frame) model_frame_ = in.object * config_.model_reference.inverse();
+  out.object_velocity = object_v_;
   lap(out.timing.kinematics);
 
   // Goal on the manifold and the orientation profile's target.
-  (void)manifold::goalPose(manifold_, in.object, am, goal_);
+  // A non-finite goal (e.g. a surface too large for double precision) is a fault, never a
+  // QP that is "optimal" about NaN targets.
+  if (manifold::goalPose(manifold_, in.object, am, goal_) == manifold::ManifoldStatus::kNonFinite || !goal_.p.allFinite() ||
+      !goal_.R.allFinite() || !goal_.dp_dchi.allFinite() || !goal_.dw_dchi.allFinite()) {
+    out.faults.set(Fault::kBadTask);
+    fallbackCommand(in, out);
+    return;
+  }
   orientation_.setTarget(goal_.R);
   manifold::manifoldRows(manifold_, am, manifold_rows_);
   lap(out.timing.manifold);
@@ -317,7 +464,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
 
   log_.count = 0;
   Builder& b = builder_;
-  (void)b.begin(problem_, kJ, kF, g.regularisation);
+  status(b.begin(problem_, kJ, kF, g.regularisation), out);
   RowV row;
 
   // 8: joint velocity bounds that keep every joint stoppable inside its position limits
@@ -327,31 +474,44 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   jointCommandBounds<kJ>(in.q, chain_.lower, chain_.upper, chain_.velocity_limit, config_.joint_acceleration, dt,
                          qd_cmd_, lbq, ubq);
   for (int j = 0; j < kJ; ++j) {
-    (void)b.setBounds(j, lbq[j], ubq[j]);
+    status(b.setBounds(j, lbq[j], ubq[j]), out);
     if (in.q[j] <= chain_.lower[j] || in.q[j] >= chain_.upper[j]) out.faults.set(Fault::kJointLimit);
   }
   // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max.
-  (void)b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt),
-                    std::min(config_.profile.v_max, (1.0 - s) / dt));
+  status(b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt), std::min(config_.profile.v_max, (1.0 - s) / dt)),
+         out);
+  // PPCA prior on chi_lm: hard bounds at latent_bound standard deviations (the path stays in
+  // the demonstrated space) and a soft pull towards the prior mean 0.
+  for (int i = 0; i < kM; ++i) {
+    const double x = chi_[kIdxLm + i], lim = g.latent_bound;
+    status(b.setBounds(kJ + kIdxLm + i, std::min(0.0, (-lim - x) / dt), std::max(0.0, (lim - x) / dt)), out);
+    row.setZero();
+    row[kJ + kIdxLm + i] = 1.0;
+    if (g.w_prior > 0.0) {
+      status(b.addSoftEquality(row, -g.k_prior * x, g.w_prior), out);
+      logRow(RowFamily::kLatentPrior, x, g.k_prior, row);
+    }
+  }
 
   // 1 and 2: manifold bounds (hard) and preferred values (soft).
   for (int r = 0; r < manifold_rows_.count; ++r) {
     const auto& mr = manifold_rows_.rows[static_cast<std::size_t>(r)];
     switch (mr.kind) {
       case manifold::ManifoldRowKind::kBound:
-        (void)b.setBounds(kJ + kIdxAm + mr.variable, g.k1 * (mr.lower - mr.value), g.k1 * (mr.upper - mr.value));
+        status(b.setBounds(kJ + kIdxAm + mr.variable, g.k1 * (mr.lower - mr.value), g.k1 * (mr.upper - mr.value)), out);
         break;
       case manifold::ManifoldRowKind::kNonlinearBound:
         row.setZero();
         row.template segment<kAm>(kJ + kIdxAm) = mr.gradient;
-        (void)b.addHardInequality(row, std::isfinite(mr.lower) ? g.k1 * (mr.lower - mr.value) : -qp::kInf,
-                                  std::isfinite(mr.upper) ? g.k1 * (mr.upper - mr.value) : qp::kInf);
+        status(b.addHardInequality(row, std::isfinite(mr.lower) ? g.k1 * (mr.lower - mr.value) : -qp::kInf,
+                                   std::isfinite(mr.upper) ? g.k1 * (mr.upper - mr.value) : qp::kInf),
+               out);
         logRow(RowFamily::kManifoldNonlinear, mr.value, g.k1, row);
         break;
       case manifold::ManifoldRowKind::kPreferred:
         row.setZero();
         row.template segment<kAm>(kJ + kIdxAm) = mr.gradient;
-        (void)b.addSoftEquality(row, -g.k2 * mr.value, g.w2);
+        status(b.addSoftEquality(row, -g.k2 * mr.value, g.w2), out);
         logRow(RowFamily::kPreferred, mr.value, g.k2, row);
         break;
     }
@@ -360,11 +520,15 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   // 3: f_p(1, chi_traj) - p_G(chi_am) -> 0.
   {
     const Vec3 e3 = end_.position.p - goal_.p;
+    // de3/dt from the object's motion: the path's end moves with a model in the object
+    // frame, the goal always does.
+    const Vec3 v_goal = object_v_ + object_w_.cross(goal_.p - in.object.p);
+    const Vec3 de3_dt = frameVelocity(end_.position.p, in.object) - v_goal;
     for (int a = 0; a < 3; ++a) {
       row.setZero();
       row.template segment<kTraj>(kJ + kIdxLm) = end_.position.dp_dchi.row(a);
       row.template segment<kAm>(kJ + kIdxAm) = -goal_.dp_dchi.row(a);
-      (void)b.addSoftEquality(row, -g.k3 * e3[a], g.w3);
+      status(b.addSoftEquality(row, -g.k3 * e3[a] - de3_dt[a], g.w3), out);
       logRow(RowFamily::kGoal, e3[a], g.k3, row);
     }
   }
@@ -372,7 +536,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   for (int h = 0; h < 2 * kH; ++h) {
     row.setZero();
     row[kJ + kIdxN + h] = 1.0;
-    (void)b.addSoftEquality(row, -g.k4 * chi_[kIdxN + h], g.w4);
+    status(b.addSoftEquality(row, -g.k4 * chi_[kIdxN + h], g.w4), out);
     logRow(RowFamily::kAmplitude, chi_[kIdxN + h], g.k4, row);
   }
   // 5: sdot follows the reactive trapezoid (eq. 13, no feedback term).
@@ -382,7 +546,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   v_s_ = v_s;
   row.setZero();
   row[kJ + kIdxS] = 1.0;
-  (void)b.addSoftEquality(row, v_s, g.w5);
+  status(b.addSoftEquality(row, v_s, g.w5), out);
   logRow(RowFamily::kProgress, v_s, 0.0, row);
 
   // 6: task frame follows f(s, chi_traj): position (eq. 19) and orientation (eq. 20).
@@ -390,12 +554,13 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   toolJacobian(kin_, chain_, Jt);
   {
     const Vec3 e6 = kin_.tool.p - here_.position.p;
+    const Vec3 de6_dt = -frameVelocity(here_.position.p, in.object);
     for (int a = 0; a < 3; ++a) {
       row.setZero();
       row.template head<kJ>() = Jt.row(a);
       row[kJ + kIdxS] = -here_.position.dp_ds[a];
       row.template segment<kTraj>(kJ + kIdxLm) = -here_.position.dp_dchi.row(a);
-      (void)b.addSoftEquality(row, -g.k6 * e6[a], g.w6);
+      status(b.addSoftEquality(row, -g.k6 * e6[a] - de6_dt[a], g.w6), out);
       logRow(RowFamily::kFollowPosition, e6[a], g.k6, row);
     }
     const Vec3 delta = so3::rotationError(kin_.tool.R, here_.orientation.R);
@@ -403,15 +568,18 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const Eigen::Matrix<double, 3, kJ> Jq = dd.d_omega * Jt.template bottomRows<3>();
     const Vec3 Js = dd.d_omega_f * here_.orientation.omega_s;
     const Eigen::Matrix<double, 3, kAm> Jam = dd.d_omega_f * here_.orientation.d_target * goal_.dw_dchi;
+    // The goal orientation turns with the object: d(delta)/dt = d_omega_f d_target w_obj.
+    const Vec3 ddelta_dt = dd.d_omega_f * (here_.orientation.d_target * object_w_);
     for (int a = 0; a < 3; ++a) {
       row.setZero();
       row.template head<kJ>() = Jq.row(a);
       row[kJ + kIdxS] = Js[a];
       row.template segment<kAm>(kJ + kIdxAm) = Jam.row(a);
-      (void)b.addSoftEquality(row, -g.k6 * delta[a], g.w6);
+      status(b.addSoftEquality(row, -g.k6 * delta[a] - ddelta_dt[a], g.w6), out);
       logRow(RowFamily::kFollowOrientation, delta[a], g.k6, row);
     }
   }
+  addDamping(Jt, out);
 
   std::int64_t build_before = 0;
   lap(build_before);
@@ -434,8 +602,23 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   for (int i = 0; i < keep; ++i) {
     const DistanceCandidate& c = candidates_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
     const double k = c.tool ? g.k_tool : g.k_traj;
-    const double w = c.tool ? g.w_tool : g.w_traj;
-    if (b.addSoftInequality(c.row, -k * (c.distance - config_.d_th), qp::kInf, w) == qp::BuildStatus::kOk) {
+    double w = c.tool ? g.w_tool : g.w_traj;
+    double lower = -k * (c.distance - config_.d_th);
+    if (c.tool) {
+      // Safety layer: below d_th the row tightens and its weight rises to w_safe at d_safe;
+      // the obstacle's closing rate is fed forward (eq. 12's -de/dt).
+      const double d_safe = g.safe_fraction * config_.d_th;
+      lower = std::max(lower, -g.k_safe * (c.distance - d_safe)) - c.rate;
+      if (c.distance < config_.d_th) {
+        const double a = std::clamp((config_.d_th - c.distance) / std::max(config_.d_th - d_safe, 1e-9), 0.0, 1.0);
+        w = g.w_tool + a * (g.w_safe - g.w_tool);
+      }
+      out.obstacle_rate = std::min(out.obstacle_rate, c.rate);
+    }
+    if (!c.tool) lower -= c.rate;
+    const qp::BuildStatus st = b.addSoftInequality(c.row, lower, qp::kInf, w);
+    status(st, out);
+    if (st == qp::BuildStatus::kOk) {
       ++out.distance_rows;
       logRow(c.tool ? RowFamily::kToolDistance : RowFamily::kTrajDistance, c.distance, k, c.row);
     }
@@ -461,18 +644,29 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     pointJacobianLinear(kin_, chain_, cell.body, frame.p, Jv);
     row.setZero();
     row.template head<kJ>() = frame.R.col(2).transpose() * Jv;
-    if (b.addSoftInequality(row, -qp::kInf, g.k_skin * (rd.distance - cell.stop_distance), g.w_skin) ==
-        qp::BuildStatus::kOk) {
+    const qp::BuildStatus st = b.addSoftInequality(row, -qp::kInf, g.k_skin * (rd.distance - cell.stop_distance), g.w_skin);
+    status(st, out);
+    if (st == qp::BuildStatus::kOk) {
       ++out.skin_rows;
       logRow(RowFamily::kSkin, rd.distance, g.k_skin, row);
     }
   }
 
-  (void)b.finish();
+  status(b.finish(), out);
   out.qp_variables = problem_.n;
   out.qp_rows = problem_.m;
   lap(out.timing.qp_build);
   out.timing.qp_build += build_before;
+  if (build_error_ != qp::BuildStatus::kOk) {
+    // A row or bound did not enter the QP (non-finite, or over the compiled capacity): the
+    // problem solved would not be the task's, so the command is the safe stop.
+    out.faults.set(Fault::kBadTask);
+    fallbackCommand(in, out);
+    fillOutputs(in, out);
+    updateStallMonitor(in.t, 0.0, out);
+    if (clock != nullptr) out.timing.total = clock() - t0;
+    return;
+  }
   const qp::QpStatus st = solver_.solve(problem_, solution_);
   lap(out.timing.qp_solve);
   out.qp_status = st;
@@ -487,6 +681,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     }
     fallbackCommand(in, out);
     fillOutputs(in, out);
+    updateStallMonitor(in.t, 0.0, out);
     if (clock != nullptr) out.timing.total = clock() - t0;
     return;
   }
@@ -502,6 +697,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.chi = chi_;
   out.chi_dot = chi_dot_;
   fillOutputs(in, out);
+  updateStallMonitor(in.t, v_s, out);
   if (clock != nullptr) out.timing.total = clock() - t0;
 }
 
@@ -517,14 +713,7 @@ void Controller<D>::fillOutputs(const Inputs& in, Outputs& out) {
   const double s = chi_[kIdxS];
   out.goal_reached = s >= 1.0 - 1e-9 && out.goal_position_error <= config_.goal_position_tol &&
                      out.goal_orientation_error <= config_.goal_orientation_tol;
-  if (s - last_progress_s_ > config_.stall_progress || out.goal_reached) {
-    last_progress_s_ = s;
-    last_progress_t_ = in.t;
-  } else if (s < last_progress_s_) {
-    last_progress_s_ = s;  // pushed back: progress is measured from here
-  }
-  out.stalled = !out.goal_reached && in.t - last_progress_t_ > config_.stall_timeout;
-  if (out.stalled) out.faults.set(Fault::kStalled);
+  static_cast<void>(in);
 }
 
 }  // namespace ramo

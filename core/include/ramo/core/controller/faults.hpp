@@ -19,6 +19,7 @@ enum class Fault : std::uint32_t {
   kJointLimit = 1u << 7,       ///< a joint is at or beyond a position limit
   kStalled = 1u << 8,          ///< s has not advanced for the stall timeout (monitor)
   kNotStarted = 1u << 9,       ///< step() before a successful start(): safe stop command
+  kBadTask = 1u << 10,         ///< a non-finite goal pose, or a row/bound the QP builder refused: safe stop command
 };
 
 struct FaultSet {
@@ -30,7 +31,7 @@ struct FaultSet {
   /// True when the command came from the safe fallback rather than the QP.
   [[nodiscard]] bool fallback() const {
     return has(Fault::kNonFiniteInput) || has(Fault::kNotStarted) || has(Fault::kObjectUnknown) || has(Fault::kQpInfeasible) || has(Fault::kQpIterationLimit) ||
-           has(Fault::kQpNumerical);
+           has(Fault::kQpNumerical) || has(Fault::kBadTask);
   }
 };
 

@@ -54,6 +54,9 @@ struct MovingSolid {
 struct ObjectMove {
   double t = 0.0, duration = 0.0;
   Pose pose;
+  /// false: `pose` is where the object ends (world). true: a displacement from the pose at
+  /// the move's start: position + pose.p, orientation pose.R * R (campaigns draw these).
+  bool relative = false;
 };
 
 struct CloudSensor {
@@ -121,6 +124,8 @@ struct Scenario {
   double perception_max_age_s = 0.25;
   // scene
   std::optional<Pose> object_pose;  ///< default: the task's object pose
+  Vec3 object_offset = Vec3::Zero();  ///< added to the object's start position (campaigns), m
+  double object_yaw = 0.0;            ///< rotation of the start pose about world z (campaigns), rad
   std::optional<Shape> object_shape;  ///< default: from the task's surface
   std::vector<ObjectMove> object_moves;
   std::vector<SceneSolid> solids;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ramo/core/so3.hpp"
 #include "ramo/sim/scenario.hpp"
 
 namespace ramo::sim {
@@ -32,6 +33,11 @@ struct SimResult {
   double min_clearance_m = 0.0;           ///< ground truth: tool hull vs scene solids, obstacles, hand (not the object)
   double max_joint_velocity_ratio = 0.0;  ///< max over cycles and joints of |q̇ measured| / URDF limit
   int qp_fallbacks = 0;                   ///< cycles whose command was the controller's fallback
+  double max_chi_lm = 0.0;                ///< max |chi_lm,i| while stepping (PPCA prior units: N(0, I))
+  int stall_events = 0;                   ///< rising edges of the controller's stall monitor
+  std::string hold_reason;                ///< why the supervisor holds/held the approach ("" = never)
+  std::vector<double> tool_path_t;        ///< s: the tool position every 10 cycles (campaigns' nominal path)
+  std::vector<Vec3> tool_path;            ///< m, world
   std::uint64_t cycles = 0;
   double max_step_us = 0.0;               ///< wall clock, worst application cycle (not deterministic)
   std::vector<std::string> faults;        ///< supervisor fault reasons (fwFaultText)

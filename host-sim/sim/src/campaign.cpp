@@ -1,0 +1,495 @@
+// Campaign files (docs/campaign-format.md): reading, and drawing one run's scenario.
+#include "ramo/sim/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "ramo/config/yaml_reader.hpp"
+#include "ramo/sim/scene.hpp"
+#include "scenario_parse.hpp"
+
+namespace ramo::sim {
+
+namespace {
+
+using config::YamlReader;
+
+class CampaignLoader {
+ public:
+  explicit CampaignLoader(const std::string& path) : r_(path), dir_(std::filesystem::path(path).parent_path()) {}
+
+  Campaign load() {
+    const YAML::Node root = config::loadYamlFile(r_.file());
+    if (!root.IsMap()) r_.fail(root, "a campaign file is a map (docs/campaign-format.md)");
+    r_.allowKeys(root, {"name", "description", "base", "runs", "seed", "reseed_sensors", "duration", "expected", "vary", "pass"},
+                 "campaign");
+    Campaign c;
+    c.file = r_.file();
+    c.name = root["name"] ? r_.text(root["name"], "name") : std::filesystem::path(r_.file()).stem().string();
+    if (root["description"]) c.description = r_.text(root["description"], "description");
+    {
+      const YAML::Node b = r_.required(root, "base", "campaign");
+      std::filesystem::path p(r_.text(b, "base"));
+      if (p.is_relative()) p = dir_ / p;
+      if (!std::filesystem::is_regular_file(p)) r_.fail(b, "base: '" + p.string() + "' is not a scenario file");
+      c.base_file = p.lexically_normal().string();
+      c.base = loadScenario(c.base_file);
+    }
+    if (root["runs"]) {
+      c.runs = r_.integer(root["runs"], "runs");
+      if (c.runs < 1 || c.runs > 100000) r_.fail(root["runs"], "runs: 1 .. 100000");
+    }
+    if (root["seed"]) {
+      const int s = r_.integer(root["seed"], "seed");
+      if (s < 0) r_.fail(root["seed"], "seed: >= 0");
+      c.seed = static_cast<std::uint64_t>(s);
+    }
+    if (root["reseed_sensors"]) c.reseed_sensors = r_.boolean(root["reseed_sensors"], "reseed_sensors");
+    if (root["duration"]) {
+      c.base.duration_s = r_.positive(root["duration"], "duration");
+      if (c.base.duration_s > 600.0) r_.fail(root["duration"], "duration: at most 600 s");
+      if (c.base.expected.max_time_s && *c.base.expected.max_time_s > c.base.duration_s) c.base.expected.max_time_s.reset();
+    }
+    if (root["expected"]) parseExpected(r_, root["expected"], c.base.duration_s, c.base.expected);
+    if (root["vary"]) vary(root["vary"], c);
+    if (root["pass"]) pass(root["pass"], c.thresholds);
+    return c;
+  }
+
+ private:
+  /// A number, [lo, hi] (uniform), {uniform: [lo, hi]} or {choice: [a, b, ...]}.
+  Draw draw(const YAML::Node& map, const std::string& key, const std::string& where, double fallback) const {
+    Draw d;
+    d.lo = d.hi = fallback;
+    const YAML::Node n = map[key];
+    if (!n) return d;
+    d.given = true;
+    const std::string w = where + "." + key;
+    auto range = [&](const YAML::Node& v) {
+      const std::vector<double> x = r_.numbers(v, 2, w);
+      if (!(x[1] >= x[0])) r_.fail(v, w + ": [lo, hi] with hi >= lo");
+      d.kind = Draw::Kind::kUniform;
+      d.lo = x[0];
+      d.hi = x[1];
+    };
+    if (n.IsSequence()) {
+      range(n);
+    } else if (n.IsMap()) {
+      r_.allowKeys(n, {"uniform", "choice"}, w);
+      if (n["uniform"] && n["choice"]) r_.fail(n, w + ": either uniform or choice");
+      if (n["uniform"]) {
+        range(n["uniform"]);
+      } else if (const YAML::Node ch = n["choice"]) {
+        if (!ch.IsSequence() || ch.size() == 0) r_.fail(ch, w + ".choice: a non-empty list");
+        d.kind = Draw::Kind::kChoice;
+        for (std::size_t i = 0; i < ch.size(); ++i) d.choices.push_back(r_.text(ch[i], w + ".choice"));
+      } else {
+        r_.fail(n, w + ": a number, [lo, hi], {uniform: [lo, hi]} or {choice: [...]}");
+      }
+    } else {
+      d.kind = Draw::Kind::kFixed;
+      d.lo = d.hi = r_.number(n, w);
+    }
+    return d;
+  }
+
+  /// Every value a draw can give is within [lo, hi] (numbers; choices are parsed as numbers).
+  void within(const Draw& d, const YAML::Node& map, const std::string& key, const std::string& where, double lo, double hi,
+              const std::string& unit) const {
+    if (!d.given) return;
+    auto bad = [&](double v) { return !(v >= lo && v <= hi); };
+    bool wrong = false;
+    if (d.kind == Draw::Kind::kChoice) {
+      for (const std::string& s : d.choices) {
+        double v = 0.0;
+        wrong = wrong || !config::parseNumber(s, v) || bad(v);
+      }
+    } else {
+      wrong = bad(d.lo) || bad(d.hi);
+    }
+    if (wrong) {
+      r_.fail(map[key], where + "." + key + ": every value must be within [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                            "] " + unit);
+    }
+  }
+
+  void names(const Draw& d, const YAML::Node& map, const std::string& key, const std::string& where,
+             const std::vector<std::string>& allowed) const {
+    if (!d.given) return;
+    if (d.kind != Draw::Kind::kChoice) r_.fail(map[key], where + "." + key + ": {choice: [" + config::join(allowed) + "]}");
+    for (const std::string& s : d.choices) {
+      if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+        r_.fail(map[key], where + "." + key + ": '" + s + "' is not one of " + config::join(allowed));
+      }
+    }
+  }
+
+  void vary(const YAML::Node& v, Campaign& c) const {
+    r_.allowKeys(v, {"crossing", "object", "object_moves", "solids", "hand", "obstacles", "fault"}, "vary");
+    constexpr double kPi = config::kPi;
+    if (const YAML::Node n = v["crossing"]) {
+      const std::string w = "vary.crossing";
+      r_.allowKeys(n, {"shape", "size", "speed", "along", "heading", "time", "offset", "height", "travel"}, w);
+      CrossingSpec s;
+      s.shape = draw(n, "shape", w, 0.0);
+      names(s.shape, n, "shape", w, {"sphere", "box"});
+      s.size = draw(n, "size", w, 0.04);
+      within(s.size, n, "size", w, 0.005, 0.5, "m");
+      s.speed = draw(n, "speed", w, 0.1);
+      within(s.speed, n, "speed", w, 0.0, 3.0, "m/s");
+      s.along = draw(n, "along", w, 0.5);
+      within(s.along, n, "along", w, 0.0, 1.0, "(fraction of the nominal path)");
+      s.heading = draw(n, "heading", w, 0.0);
+      within(s.heading, n, "heading", w, -4 * kPi, 4 * kPi, "rad");
+      s.time = draw(n, "time", w, 5.0);
+      within(s.time, n, "time", w, 0.0, 600.0, "s");
+      s.offset = draw(n, "offset", w, 0.0);
+      within(s.offset, n, "offset", w, -2.0, 2.0, "m");
+      s.height = draw(n, "height", w, 0.0);
+      within(s.height, n, "height", w, -2.0, 2.0, "m");
+      s.travel = draw(n, "travel", w, 0.8);
+      within(s.travel, n, "travel", w, 0.05, 10.0, "m");
+      c.crossing = s;
+    }
+    if (const YAML::Node n = v["object"]) {
+      const std::string w = "vary.object";
+      r_.allowKeys(n, {"x", "y", "z", "yaw"}, w);
+      ObjectShiftSpec s{shift(n, "x", w), shift(n, "y", w), shift(n, "z", w), draw(n, "yaw", w, 0.0)};
+      within(s.yaw, n, "yaw", w, -kPi, kPi, "rad");
+      c.object = s;
+    }
+    if (const YAML::Node n = v["object_moves"]) {
+      const std::string w = "vary.object_moves";
+      r_.allowKeys(n, {"count", "distance", "yaw", "time", "duration", "gap"}, w);
+      ObjectMovesSpec s;
+      s.count = draw(n, "count", w, 1.0);
+      within(s.count, n, "count", w, 1.0, 5.0, "moves");
+      s.distance = draw(n, "distance", w, 0.05);
+      within(s.distance, n, "distance", w, 0.0, 0.5, "m");
+      s.yaw = draw(n, "yaw", w, 0.0);
+      within(s.yaw, n, "yaw", w, -kPi, kPi, "rad");
+      s.time = draw(n, "time", w, 3.0);
+      within(s.time, n, "time", w, 0.0, 600.0, "s");
+      s.duration = draw(n, "duration", w, 1.0);
+      within(s.duration, n, "duration", w, 0.01, 60.0, "s");
+      s.gap = draw(n, "gap", w, 1.0);
+      within(s.gap, n, "gap", w, 0.0, 60.0, "s");
+      c.object_moves = s;
+    }
+    if (const YAML::Node n = v["solids"]) {
+      if (!n.IsSequence()) r_.fail(n, "vary.solids: a list of {match, x, y, z, yaw, each}");
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string w = "vary.solids[" + std::to_string(i) + "]";
+        const YAML::Node e = n[i];
+        r_.allowKeys(e, {"match", "each", "x", "y", "z", "yaw"}, w);
+        SolidShiftSpec s;
+        s.match = r_.text(r_.required(e, "match", w), w + ".match");
+        s.each = e["each"] ? r_.boolean(e["each"], w + ".each") : false;
+        s.x = shift(e, "x", w);
+        s.y = shift(e, "y", w);
+        s.z = shift(e, "z", w);
+        s.yaw = draw(e, "yaw", w, 0.0);
+        within(s.yaw, e, "yaw", w, -kPi, kPi, "rad");
+        s.line = config::lineOf(e);
+        const bool any = std::any_of(c.base.solids.begin(), c.base.solids.end(),
+                                     [&](const SceneSolid& so) { return so.name.rfind(s.match, 0) == 0; });
+        if (!any) r_.fail(e["match"], w + ".match: no solid of the base scenario's scene is named '" + s.match + "...'");
+        c.solids.push_back(s);
+      }
+    }
+    if (const YAML::Node n = v["hand"]) {
+      if (!c.base.hand) r_.fail(n, "vary.hand: the base scenario has no hand");
+      c.hand = pathShift(n, "vary.hand", "");
+    }
+    if (const YAML::Node n = v["obstacles"]) {
+      if (!n.IsSequence()) r_.fail(n, "vary.obstacles: a list of {name, x, y, z, time_shift, time_scale}");
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string w = "vary.obstacles[" + std::to_string(i) + "]";
+        const std::string name = r_.text(r_.required(n[i], "name", w), w + ".name");
+        const bool known = std::any_of(c.base.obstacles.begin(), c.base.obstacles.end(),
+                                       [&](const MovingSolid& m) { return m.name == name; });
+        if (!known) r_.fail(n[i]["name"], w + ".name: the base scenario has no obstacle '" + name + "'");
+        c.obstacles.push_back(pathShift(n[i], w, name));
+      }
+    }
+    if (const YAML::Node n = v["fault"]) {
+      const std::string w = "vary.fault";
+      r_.allowKeys(n, {"type", "joint", "bus", "time"}, w);
+      FaultSpec s;
+      static_cast<void>(r_.required(n, "type", w));
+      s.type = draw(n, "type", w, 0.0);
+      std::vector<std::string> kinds;
+      for (FaultKind k : {FaultKind::kDropFrames, FaultKind::kSilenceHeartbeat, FaultKind::kSilenceDrive, FaultKind::kDriveFault,
+                          FaultKind::kBusOff}) {
+        kinds.emplace_back(toString(k));
+      }
+      names(s.type, n, "type", w, kinds);
+      s.joint = draw(n, "joint", w, 0.0);
+      s.bus = draw(n, "bus", w, 0.0);
+      if (s.joint.given && s.joint.kind != Draw::Kind::kChoice) r_.fail(n["joint"], w + ".joint: {choice: [URDF joint names]}");
+      if (s.bus.given && s.bus.kind != Draw::Kind::kChoice) r_.fail(n["bus"], w + ".bus: {choice: [bus interface names]}");
+      static_cast<void>(r_.required(n, "time", w));
+      s.time = draw(n, "time", w, 1.0);
+      within(s.time, n, "time", w, 0.0, c.base.duration_s, "s (within the duration)");
+      c.fault = s;
+    }
+  }
+
+  Draw shift(const YAML::Node& n, const std::string& key, const std::string& w) const {
+    Draw d = draw(n, key, w, 0.0);
+    within(d, n, key, w, -1.0, 1.0, "m");
+    return d;
+  }
+
+  PathShiftSpec pathShift(const YAML::Node& n, const std::string& w, const std::string& name) const {
+    r_.allowKeys(n, {"name", "x", "y", "z", "time_shift", "time_scale"}, w);
+    PathShiftSpec s;
+    s.name = name;
+    s.x = shift(n, "x", w);
+    s.y = shift(n, "y", w);
+    s.z = shift(n, "z", w);
+    s.time_shift = draw(n, "time_shift", w, 0.0);
+    within(s.time_shift, n, "time_shift", w, -600.0, 600.0, "s");
+    s.time_scale = draw(n, "time_scale", w, 1.0);
+    within(s.time_scale, n, "time_scale", w, 0.05, 20.0, "(a factor)");
+    s.line = config::lineOf(n);
+    return s;
+  }
+
+  void pass(const YAML::Node& n, CampaignThresholds& t) const {
+    r_.allowKeys(n, {"expected_met", "contact_free", "goal_reached"}, "pass");
+    auto frac = [&](const char* key, std::optional<double>& out) {
+      if (!n[key]) return;
+      const double v = r_.number(n[key], std::string("pass.") + key);
+      if (!(v >= 0.0 && v <= 1.0)) r_.fail(n[key], std::string("pass.") + key + ": a fraction in [0, 1]");
+      out = v;
+    };
+    frac("expected_met", t.expected_met);
+    frac("contact_free", t.contact_free);
+    frac("goal_reached", t.goal_reached);
+  }
+
+  YamlReader r_;
+  std::filesystem::path dir_;
+};
+
+/// Draws in a fixed order from the run's own generator; records every given draw.
+class Drawer {
+ public:
+  Drawer(std::uint64_t seed, std::vector<DrawnValue>& out) : rng_(seed), out_(out) {}
+  double number(const Draw& d, const std::string& name) {
+    double v = d.lo;
+    if (d.kind == Draw::Kind::kUniform) {
+      v = d.lo + (d.hi - d.lo) * rng_.uniform();
+    } else if (d.kind == Draw::Kind::kChoice) {
+      static_cast<void>(config::parseNumber(pick(d), v));  // validated by the loader
+    }
+    if (d.given) out_.push_back({name, v, ""});
+    return v;
+  }
+  std::string text(const Draw& d, const std::string& name, const std::string& fallback) {
+    if (!d.given) return fallback;
+    const std::string s = d.kind == Draw::Kind::kChoice ? pick(d) : fallback;
+    out_.push_back({name, 0.0, s});
+    return s;
+  }
+  double uniform() { return rng_.uniform(); }
+  std::uint64_t seed() { return rng_.next() >> 33; }
+
+ private:
+  const std::string& pick(const Draw& d) {
+    const auto n = static_cast<std::uint64_t>(d.choices.size());
+    return d.choices[static_cast<std::size_t>(std::min<std::uint64_t>(n - 1, static_cast<std::uint64_t>(rng_.uniform() * static_cast<double>(n))))];
+  }
+  SensorRng rng_;
+  std::vector<DrawnValue>& out_;
+};
+
+Mat3 yawRotation(double yaw) { return so3::exp(Vec3(0.0, 0.0, yaw)); }
+
+void shiftPath(MovingSolid& m, const Vec3& d, double scale, double shift) {
+  for (Waypoint& w : m.path) {
+    w.t = std::max(0.0, w.t * scale + shift);
+    w.position += d;
+  }
+  // Keep the times strictly increasing after clamping at 0.
+  for (std::size_t i = 1; i < m.path.size(); ++i) m.path[i].t = std::max(m.path[i].t, m.path[i - 1].t + 1e-3);
+  if (m.visible_from > -1e299) m.visible_from = std::max(0.0, m.visible_from * scale + shift);
+  if (m.visible_to < 1e299) m.visible_to = std::max(m.visible_from + 1e-3, m.visible_to * scale + shift);
+}
+
+}  // namespace
+
+Campaign loadCampaign(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw config::ConfigError(path, 0, "not a readable campaign file");
+  return CampaignLoader(path).load();
+}
+
+void NominalPath::at(double fraction, Vec3& point, double& time) const {
+  if (p.empty()) {
+    point = Vec3::Zero();
+    time = 0.0;
+    return;
+  }
+  const double target = std::clamp(fraction, 0.0, 1.0) * length();
+  const auto it = std::lower_bound(arc.begin(), arc.end(), target);
+  const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - arc.begin()));
+  if (i >= p.size()) {
+    point = p.back();
+    time = t.back();
+    return;
+  }
+  const double seg = arc[i] - arc[i - 1];
+  const double a = seg > 0.0 ? (target - arc[i - 1]) / seg : 0.0;
+  point = p[i - 1] + a * (p[i] - p[i - 1]);
+  time = t[i - 1] + a * (t[i] - t[i - 1]);
+}
+
+NominalPath nominalPath(const Campaign& c) {
+  Scenario s = c.base;
+  s.obstacles.clear();
+  s.hand.reset();
+  s.faults.clear();
+  s.object_moves.clear();
+  const SimResult r = runScenario(s, SimOptions{});
+  NominalPath n;
+  n.t = r.tool_path_t;
+  n.p = r.tool_path;
+  n.time_to_goal_s = r.time_to_goal_s;
+  double acc = 0.0;
+  for (std::size_t i = 0; i < n.p.size(); ++i) {
+    if (i > 0) acc += (n.p[i] - n.p[i - 1]).norm();
+    n.arc.push_back(acc);
+  }
+  return n;
+}
+
+Scenario drawRun(const Campaign& c, int index, const NominalPath& nominal, std::vector<DrawnValue>& drawn) {
+  drawn.clear();
+  // splitmix64 of (seed, index): independent, order-free streams per run.
+  constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15u, kOdd = 0xD1B54A32D192ED03u;
+  const auto run = static_cast<std::uint64_t>(static_cast<unsigned>(index));
+  std::uint64_t z = c.seed * kGolden + run * kOdd + kOdd;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  Drawer d(z ^ (z >> 31), drawn);
+  Scenario s = c.base;
+  s.name = c.name + "_" + std::to_string(index);
+  if (c.reseed_sensors) {
+    s.cloud.seed = d.seed();
+    s.object_sensor.seed = d.seed();
+    s.skin.seed = d.seed();
+  }
+  if (c.object) {
+    const ObjectShiftSpec& o = *c.object;
+    const Vec3 off(d.number(o.x, "object.x"), d.number(o.y, "object.y"), d.number(o.z, "object.z"));
+    const double yaw = d.number(o.yaw, "object.yaw");
+    s.object_offset += off;
+    s.object_yaw += yaw;
+  }
+  if (c.object_moves) {
+    const ObjectMovesSpec& m = *c.object_moves;
+    const int count = static_cast<int>(std::lround(d.number(m.count, "object_moves.count")));
+    double t = d.number(m.time, "object_moves.time");
+    for (int i = 0; i < count; ++i) {
+      const std::string k = "object_moves." + std::to_string(i + 1) + ".";
+      const double dist = d.number(m.distance, k + "distance");
+      const double heading = 2.0 * config::kPi * d.uniform();
+      drawn.push_back({k + "heading", heading, ""});
+      const double yaw = d.number(m.yaw, k + "yaw");
+      const double dur = d.number(m.duration, k + "duration");
+      ObjectMove mv;
+      mv.t = t;
+      mv.duration = dur;
+      mv.relative = true;  // relative to the pose at the move's start (the simulator composes)
+      mv.pose.p = dist * Vec3(std::cos(heading), std::sin(heading), 0.0);
+      mv.pose.R = yawRotation(yaw);
+      s.object_moves.push_back(mv);
+      t += dur + (i + 1 < count ? d.number(m.gap, k + "gap") : 0.0);
+    }
+  }
+  for (const SolidShiftSpec& sh : c.solids) {
+    Vec3 off = Vec3::Zero();
+    double yaw = 0.0;
+    bool drawn_once = false;
+    for (SceneSolid& so : s.solids) {
+      if (so.name.rfind(sh.match, 0) != 0) continue;
+      if (sh.each || !drawn_once) {
+        const std::string k = sh.each ? so.name + "." : sh.match + "*.";
+        off = Vec3(d.number(sh.x, k + "x"), d.number(sh.y, k + "y"), d.number(sh.z, k + "z"));
+        yaw = d.number(sh.yaw, k + "yaw");
+        drawn_once = true;
+      }
+      so.pose.p += off;
+      so.pose.R = yawRotation(yaw) * so.pose.R;
+    }
+  }
+  auto path = [&](const PathShiftSpec& ps, MovingSolid& m, const std::string& k) {
+    const Vec3 off(d.number(ps.x, k + "x"), d.number(ps.y, k + "y"), d.number(ps.z, k + "z"));
+    const double scale = d.number(ps.time_scale, k + "time_scale");
+    const double shift = d.number(ps.time_shift, k + "time_shift");
+    shiftPath(m, off, scale, shift);
+  };
+  if (c.hand && s.hand) path(*c.hand, *s.hand, "hand.");
+  for (const PathShiftSpec& ps : c.obstacles) {
+    for (MovingSolid& m : s.obstacles) {
+      if (m.name == ps.name) path(ps, m, ps.name + ".");
+    }
+  }
+  if (c.crossing) {
+    const CrossingSpec& x = *c.crossing;
+    MovingSolid m;
+    m.name = "crossing";
+    const std::string shape = d.text(x.shape, "crossing.shape", "sphere");
+    const double size = d.number(x.size, "crossing.size");
+    const double speed = std::max(1e-3, d.number(x.speed, "crossing.speed"));
+    const double along = d.number(x.along, "crossing.along");
+    const double heading = d.number(x.heading, "crossing.heading");
+    const double when = d.number(x.time, "crossing.time");
+    const double offset = d.number(x.offset, "crossing.offset");
+    const double height = d.number(x.height, "crossing.height");
+    const double travel = d.number(x.travel, "crossing.travel");
+    Vec3 point;
+    double nominal_t = 0.0;
+    nominal.at(along, point, nominal_t);
+    const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
+    const Vec3 side(-dir.y(), dir.x(), 0.0);
+    point += offset * side + Vec3(0.0, 0.0, height);
+    if (shape == "box") {
+      m.shape = {ShapeKind::kBox, Vec3::Constant(2.0 * size)};
+      m.R = yawRotation(heading);
+    } else {
+      m.shape = {ShapeKind::kSphere, Vec3(size, 0.0, 0.0)};
+    }
+    const double half = 0.5 * travel / speed;
+    const double t0 = std::max(0.0, when - half), t1 = when + half;
+    m.path.push_back({t0, point - dir * speed * (when - t0)});
+    m.path.push_back({t1, point + dir * speed * (t1 - when)});
+    m.visible_from = t0;
+    m.visible_to = t1;
+    s.obstacles.clear();
+    s.obstacles.push_back(std::move(m));
+  }
+  if (c.fault) {
+    const FaultSpec& f = *c.fault;
+    FaultEvent e;
+    const std::string type = d.text(f.type, "fault.type", "drive_fault");
+    e.t = d.number(f.time, "fault.time");
+    for (FaultKind k : {FaultKind::kDropFrames, FaultKind::kSilenceHeartbeat, FaultKind::kSilenceDrive, FaultKind::kDriveFault,
+                        FaultKind::kBusOff}) {
+      if (type == toString(k)) e.kind = k;
+    }
+    if (e.kind == FaultKind::kDropFrames || e.kind == FaultKind::kBusOff) {
+      e.bus = d.text(f.bus, "fault.bus", "can0");
+      e.drop_rate = 1.0;
+    } else {
+      e.joint = d.text(f.joint, "fault.joint", "elbow_joint");
+    }
+    s.faults.clear();
+    s.faults.push_back(e);
+  }
+  return s;
+}
+
+}  // namespace ramo::sim
