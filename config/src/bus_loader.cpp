@@ -7,10 +7,12 @@
 #include <numbers>
 #include <set>
 
+#include "ramo/config/file_check.hpp"
+#include "ramo/config/yaml_reader.hpp"
+
 namespace ramo::config {
 namespace {
 
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 class Reader {
  public:
@@ -19,8 +21,10 @@ class Reader {
 
   void allowKeys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& where) const {
     if (!map.IsMap()) fail(map, where + " must be a map");
+    std::set<std::string> seen;
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second) fail(kv.first, "key '" + k + "' given twice in " + where);
       bool ok = false;
       for (const char* a : keys) ok = ok || k == a;
       if (!ok) {
@@ -67,6 +71,17 @@ class Reader {
   std::string file_;
 };
 
+// Plausibility limits (docs/bus-format.md, "Plausible values").
+// Counts per joint revolution: a 10-bit encoder on a direct drive has 1024; a 20-bit one
+// behind a 100:1 gear ~1e8. A CSP target is an int32 of counts, so +-2 turns of the joint
+// must fit: at most 2^31 / (4 pi) counts per radian.
+constexpr double kMinCountsPerRad = 10.0;
+constexpr double kMaxCountsPerRad = 2147483648.0 / (4.0 * std::numbers::pi);
+constexpr const char* kWhyCounts =
+    "an encoder has 10^3 .. 10^9 counts per joint revolution, and +-2 turns must fit the int32 CSP target";
+constexpr double kMaxOffsetRad = 2.0 * std::numbers::pi;
+constexpr double kMaxTimeoutMs = 60000.0;
+
 std::uint32_t msToCycles(double ms, double cycle_s) {
   return static_cast<std::uint32_t>(std::ceil(ms * 1e-3 / cycle_s - 1e-9));
 }
@@ -94,11 +109,20 @@ DriveEntry readDrive(const Reader& r, const YAML::Node& n, const YAML::Node& def
   d.node_id = static_cast<std::uint8_t>(r.integer(n["node_id"], "node_id", 1, 127));
   const auto cpr = lookup(n, defaults, "counts_per_rad");
   const auto cprev = lookup(n, defaults, "counts_per_rev");
-  if (n["counts_per_rad"] && n["counts_per_rev"]) r.fail(n, "drive " + e.joint + ": give counts_per_rad or counts_per_rev, not both");
+  if (n["counts_per_rad"] && n["counts_per_rev"]) {
+    r.fail(n, "drive " + e.joint + ": give exactly one of counts_per_rad or counts_per_rev, not both");
+  }
   if (n["counts_per_rad"] || (!n["counts_per_rev"] && cpr)) {
-    d.scale.counts_per_rad = r.number(*cpr, "counts_per_rad");
+    const double v = r.number(*cpr, "counts_per_rad");
+    if (!(v >= kMinCountsPerRad && v <= kMaxCountsPerRad)) {
+      r.fail(*cpr, outOfRange("drive " + e.joint + ": counts_per_rad", v, kMinCountsPerRad, kMaxCountsPerRad, kWhyCounts));
+    }
+    d.scale.counts_per_rad = v;
   } else if (cprev) {
-    d.scale.counts_per_rad = r.number(*cprev, "counts_per_rev") / (2.0 * std::numbers::pi);
+    const double v = r.number(*cprev, "counts_per_rev");
+    const double lo = kMinCountsPerRad * 2.0 * std::numbers::pi, hi = kMaxCountsPerRad * 2.0 * std::numbers::pi;
+    if (!(v >= lo && v <= hi)) r.fail(*cprev, outOfRange("drive " + e.joint + ": counts_per_rev", v, lo, hi, kWhyCounts));
+    d.scale.counts_per_rad = v / (2.0 * std::numbers::pi);
   } else {
     r.fail(n, "drive " + e.joint + " needs counts_per_rad or counts_per_rev (here or in drive_defaults)");
   }
@@ -108,7 +132,13 @@ DriveEntry readDrive(const Reader& r, const YAML::Node& n, const YAML::Node& def
     if (dir == 0) r.fail(*v, "direction must be 1 or -1");
     d.scale.direction = static_cast<int>(dir);
   }
-  if (const auto v = lookup(n, defaults, "offset_rad")) d.scale.offset_rad = r.number(*v, "offset_rad");
+  if (const auto v = lookup(n, defaults, "offset_rad")) {
+    d.scale.offset_rad = r.number(*v, "offset_rad");
+    if (!(std::abs(d.scale.offset_rad) <= kMaxOffsetRad)) {
+      r.fail(*v, outOfRange("drive " + e.joint + ": offset_rad", d.scale.offset_rad, -kMaxOffsetRad, kMaxOffsetRad,
+                            "an encoder offset is less than one turn; more is a unit error (degrees or counts)"));
+    }
+  }
   d.cycle_period_us = static_cast<std::uint32_t>(std::lround(cycle_s * 1e6));
   if (const auto v = lookup(n, defaults, "heartbeat_ms")) {
     d.heartbeat_producer_ms = static_cast<std::uint16_t>(r.integer(*v, "heartbeat_ms", 0, 65535));
@@ -116,6 +146,9 @@ DriveEntry readDrive(const Reader& r, const YAML::Node& n, const YAML::Node& def
   double hb_timeout_ms = 2.5 * d.heartbeat_producer_ms;
   if (const auto v = lookup(n, defaults, "heartbeat_timeout_ms")) {
     hb_timeout_ms = r.number(*v, "heartbeat_timeout_ms");
+    if (!(hb_timeout_ms > 0.0 && hb_timeout_ms <= kMaxTimeoutMs)) {
+      r.fail(*v, outOfRange("heartbeat_timeout_ms", hb_timeout_ms, 0.0, kMaxTimeoutMs, "CANopen timeouts are ms .. 1 min"));
+    }
     if (d.heartbeat_producer_ms > 0 && hb_timeout_ms <= d.heartbeat_producer_ms) {
       r.fail(*v, "heartbeat_timeout_ms (" + std::to_string(hb_timeout_ms) + ") must exceed heartbeat_ms (" +
                     std::to_string(d.heartbeat_producer_ms) + ")");
@@ -126,6 +159,7 @@ DriveEntry readDrive(const Reader& r, const YAML::Node& n, const YAML::Node& def
     if (const auto v = lookup(n, defaults, key)) {
       const double x = r.number(*v, key);
       if (x <= 0.0) r.fail(*v, std::string(key) + " must be > 0");
+      if (x > kMaxTimeoutMs) r.fail(*v, outOfRange(key, x, 0.0, kMaxTimeoutMs, "CANopen timeouts are ms .. 1 min"));
       cycles = msToCycles(x, cycle_s);
     }
   };
@@ -151,6 +185,7 @@ SkinEntry readSkin(const Reader& r, const YAML::Node& n, double cycle_s) {
   if (n["period_ms"]) {
     const double p = r.number(n["period_ms"], "period_ms");
     if (p <= 0.0) r.fail(n["period_ms"], "period_ms must be > 0");
+    if (!(p >= 0.1 && p <= 1000.0)) r.fail(n["period_ms"], outOfRange("skin period_ms", p, 0.1, 1000.0, "skins report at 1 Hz .. 10 kHz"));
     s.sample_period_s = p * 1e-3;
   }
   if (n["min_mm"]) s.skin.min_mm = static_cast<std::uint16_t>(r.integer(n["min_mm"], "min_mm", 0, 65534));
@@ -160,6 +195,7 @@ SkinEntry readSkin(const Reader& r, const YAML::Node& n, double cycle_s) {
   if (n["stale_ms"]) {
     stale_ms = r.number(n["stale_ms"], "stale_ms");
     if (stale_ms < s.sample_period_s * 1e3) r.fail(n["stale_ms"], "stale_ms must be at least period_ms");
+    if (stale_ms > kMaxTimeoutMs) r.fail(n["stale_ms"], outOfRange("stale_ms", stale_ms, 0.0, kMaxTimeoutMs, "a skin reading older than a minute is useless"));
   }
   s.skin.stale_cycles = msToCycles(stale_ms, cycle_s);
   return s;
@@ -185,10 +221,9 @@ const DriveEntry* BusConfig::findJoint(const std::string& joint) const {
 
 BusConfig loadBusConfig(const std::string& path) {
   YAML::Node root;
+  const std::string text = readInputFile(path, "bus file");
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, 0, "cannot read the bus file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
   }
@@ -199,6 +234,10 @@ BusConfig loadBusConfig(const std::string& path) {
   if (!root["cycle_period_ms"]) r.fail(root, "missing 'cycle_period_ms'");
   const double cycle_ms = r.number(root["cycle_period_ms"], "cycle_period_ms");
   if (cycle_ms <= 0.0 || cycle_ms > 1000.0) r.fail(root["cycle_period_ms"], "cycle_period_ms must be in (0, 1000]");
+  if (cycle_ms < 0.1 || cycle_ms > 100.0) {
+    r.fail(root["cycle_period_ms"], outOfRange("cycle_period_ms", cycle_ms, 0.1, 100.0,
+                                               "CANopen CSP cycles are 0.1 .. 100 ms (a SYNC alone takes 55 us at 1 Mbit/s)"));
+  }
   c.cycle_period_s = cycle_ms * 1e-3;
   double default_limit = 0.70;
   if (root["max_load_percent"]) {
@@ -209,6 +248,9 @@ BusConfig loadBusConfig(const std::string& path) {
   if (defaults) {
     r.allowKeys(defaults, kDriveKeys, "drive_defaults");
     if (defaults["joint"] || defaults["node_id"]) r.fail(defaults, "drive_defaults cannot set joint or node_id");
+    if (defaults["counts_per_rad"] && defaults["counts_per_rev"]) {
+      r.fail(defaults, "drive_defaults: give exactly one of counts_per_rad or counts_per_rev, not both");
+    }
   }
   const YAML::Node buses = root["buses"];
   if (!buses || !buses.IsSequence() || buses.size() == 0) r.fail(buses ? buses : root, "'buses' must be a non-empty list");

@@ -7,10 +7,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "ramo/config/file_check.hpp"
+#include "ramo/config/yaml_reader.hpp"
+
 namespace ramo::config {
 namespace {
 
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 class Reader {
  public:
@@ -45,8 +47,16 @@ class Reader {
 
   Vec3 vec3(const YAML::Node& n, const std::string& what) const {
     if (!n.IsSequence() || n.size() != 3) fail(n, what + ": expected [x, y, z]");
-    return {number(n[0], what + ".x"), number(n[1], what + ".y"), number(n[2], what + ".z")};
+    const Vec3 v(number(n[0], what + ".x"), number(n[1], what + ".y"), number(n[2], what + ".z"));
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      fail(n, outOfRange(what + " coordinate (m)", v.cwiseAbs().maxCoeff(), -kMaxCoordinate, kMaxCoordinate, kWhyCoordinate));
+    }
+    return v;
   }
+
+  // Paths, basis vectors and their variances live in a robot cell (docs/learning.md).
+  static constexpr double kMaxCoordinate = 10.0;  // m
+  static constexpr const char* kWhyCoordinate = "a demonstrated path lies in the robot's cell, within 10 m of its origin";
 
   /// A list of K [x, y, z] rows.
   Eigen::MatrixXd rows3(const YAML::Node& n, Eigen::Index K, const std::string& what) const {
@@ -71,15 +81,16 @@ class Reader {
 
 traj::LearnedModel loadLearnedModel(const std::string& path) {
   YAML::Node root;
+  const std::string text = readInputFile(path, "model file");
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, 0, "cannot open model file");
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
   const Reader r(path);
   if (!root.IsMap()) throw ConfigError(path, lineOf(root), "a model file is a YAML map (samples, mean, basis, ...)");
+  YamlReader(path).allowKeys(root, {"format", "param", "samples", "mean", "basis", "sigma2", "eigenvalues", "explained",
+                                    "d_aux", "source"}, "the model file");
   traj::LearnedModel m;
 
   if (const YAML::Node f = root["format"]) {
@@ -122,9 +133,16 @@ traj::LearnedModel loadLearnedModel(const std::string& path) {
   const YAML::Node s2 = r.require(root, "sigma2");
   m.sigma2 = r.number(s2, "sigma2");
   if (m.sigma2 < 0.0) r.fail(s2, "sigma2 must be >= 0");
+  if (m.sigma2 > 1.0) r.fail(s2, outOfRange("sigma2 (m^2)", m.sigma2, 0.0, 1.0, "a residual variance of more than 1 m^2 is no learned path"));
 
   const YAML::Node ev = r.require(root, "eigenvalues");
   m.eigenvalues = r.vector(ev, "eigenvalues");
+  for (Eigen::Index j = 0; j < m.eigenvalues.size(); ++j) {
+    if (!(m.eigenvalues(j) >= 0.0 && m.eigenvalues(j) <= 100.0)) {
+      r.fail(ev, outOfRange("eigenvalues[" + std::to_string(j) + "] (m^2)", m.eigenvalues(j), 0.0, 100.0,
+                            "variances of paths inside a 10 m cell"));
+    }
+  }
   if (m.eigenvalues.size() != M) {
     r.fail(ev, "eigenvalues has " + std::to_string(m.eigenvalues.size()) + " values, basis has M = " + std::to_string(M));
   }
@@ -202,6 +220,7 @@ std::string emitLearnedModel(const traj::LearnedModel& m) {
 }
 
 void saveLearnedModel(const traj::LearnedModel& m, const std::string& path) {
+  requireOutputFile(path, "model file");  // never rename over a device, a directory or a FIFO
   const std::string text = emitLearnedModel(m);
   const std::string tmp = path + ".tmp";
   {

@@ -9,7 +9,10 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include "ramo/config/file_check.hpp"
 
 namespace ramo::config {
 namespace {
@@ -96,7 +99,18 @@ bool allZero(const unsigned char* p, std::size_t n) {
   return true;
 }
 
-void addPoint(PointCloudData& out, double x, double y, double z) {
+// Plausibility (docs/collision.md, "Plausible values"): no sensor of a robot cell reports a point
+// 1 km away; such a value is a unit error or garbage bytes. NaN/Inf stay PCL's "no return".
+constexpr double kMaxCoordinate = 1000.0;  // m
+
+void addPoint(PointCloudData& out, double x, double y, double z, const std::string& name, int line, const char* kind,
+              std::size_t index) {
+  for (const double v : {x, y, z}) {
+    if (std::isfinite(v) && std::abs(v) > kMaxCoordinate) {
+      throw ConfigError(name, line, std::string(kind) + " " + std::to_string(index) + ": coordinate " + std::to_string(v) + " m is outside the plausible range [-1000, 1000] m "
+                                    "of a point cloud in a robot cell");
+    }
+  }
   if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z)) {
     out.points.emplace_back(x, y, z);
   } else {
@@ -250,8 +264,15 @@ PointCloudData parsePcd(std::string_view bytes, const std::string& name) {
       if (read == n) throw ConfigError(name, ln, "more data lines than POINTS " + std::to_string(points));
       if (t.size() != static_cast<std::size_t>(values))
         throw ConfigError(name, ln, "data line has " + std::to_string(t.size()) + " values, the header says " + std::to_string(values));
-      const auto val = [&](const Field& f) { return toDouble(t[static_cast<std::size_t>(f.value_index)], name, ln, f.name.c_str()); };
-      addPoint(out, val(fx), val(fy), val(fz));
+      const auto val = [&](const Field& f) {
+        const double v = toDouble(t[static_cast<std::size_t>(f.value_index)], name, ln, f.name.c_str());
+        if (f.size == 4 && std::isfinite(v) && std::abs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
+          throw ConfigError(name, ln, "field '" + f.name + "': " + t[static_cast<std::size_t>(f.value_index)] +
+                                          " does not fit the declared float32 (SIZE 4, at most 3.4e38)");
+        }
+        return v;
+      };
+      addPoint(out, val(fx), val(fy), val(fz), name, ln, "point", read);
       ++read;
     }
     if (read != n)
@@ -270,7 +291,8 @@ PointCloudData parsePcd(std::string_view bytes, const std::string& name) {
                                              " bytes more than the header describes (PCL pads only with zeros)");
     for (std::size_t i = 0; i < n; ++i) {
       const unsigned char* r = raw + i * record;
-      addPoint(out, readValue(r + fx.offset, fx.size), readValue(r + fy.offset, fy.size), readValue(r + fz.offset, fz.size));
+      addPoint(out, readValue(r + fx.offset, fx.size), readValue(r + fy.offset, fy.size), readValue(r + fz.offset, fz.size), name,
+               data_line, "binary point", i);
     }
     return out;
   }
@@ -295,18 +317,16 @@ PointCloudData parsePcd(std::string_view bytes, const std::string& name) {
     const auto col = [&](const Field& f, std::size_t i) {
       return readValue(buf.data() + f.offset * n + i * static_cast<std::size_t>(f.size), f.size);
     };
-    for (std::size_t i = 0; i < n; ++i) addPoint(out, col(fx, i), col(fy, i), col(fz, i));
+    for (std::size_t i = 0; i < n; ++i) {
+      addPoint(out, col(fx, i), col(fy, i), col(fz, i), name, data_line, "binary_compressed point", i);
+    }
     return out;
   }
   throw ConfigError(name, data_line, "DATA '" + out.data + "' is not ascii, binary or binary_compressed");
 }
 
 PointCloudData loadPcd(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "cannot open point cloud file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parsePcd(ss.str(), path);
+  return parsePcd(readInputFile(path, "point cloud file"), path);
 }
 
 }  // namespace ramo::config

@@ -7,6 +7,17 @@
 namespace ramo::config {
 namespace {
 
+// Plausibility limits (docs/task-format.md, "Plausible values"): what a real cell can have.
+constexpr double kMaxJointAcceleration = 50.0;  // rad/s^2
+constexpr const char* kWhyAcceleration =
+    "industrial arm joints accelerate at up to ~15-40 rad/s^2 (UR10e ~14, fast SCARA axes ~40); more is a unit error";
+constexpr double kMaxToolLength = 1.0;  // m
+constexpr double kMaxHullRadius = 0.5;  // m
+constexpr double kMaxHullOffset = 1.5;  // m
+constexpr const char* kWhyHull = "hull spheres cover a tool or a link: radii of millimetres to 0.5 m, centres within 1.5 m of their frame";
+constexpr double kMaxDistance = 1.0;  // m
+constexpr const char* kWhyDistance = "distance thresholds and influence ranges in a cell are millimetres to 1 m";
+
 std::string resolve(const std::string& task_file, const std::string& rel) {
   const std::filesystem::path p(rel);
   if (p.is_absolute()) return rel;
@@ -23,8 +34,13 @@ class TaskParser : public YamlReader {
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string w = where + "[" + std::to_string(i) + "]";
       allowKeys(n[i], {"centre", "radius"}, w);
-      const auto c = numbers(required(n[i], "centre", w), 3, w + ".centre");
-      out.push_back({Vec3(c[0], c[1], c[2]), positive(required(n[i], "radius", w), w + ".radius")});
+      const YAML::Node cn = required(n[i], "centre", w);
+      const auto c = numbers(cn, 3, w + ".centre");
+      allWithin(cn, c, w + ".centre (m)", -kMaxHullOffset, kMaxHullOffset, kWhyHull);
+      const YAML::Node rn = required(n[i], "radius", w);
+      double r = positive(rn, w + ".radius");
+      r = within(rn, w + ".radius (m)", 1e-4, kMaxHullRadius, kWhyHull);
+      out.push_back({Vec3(c[0], c[1], c[2]), r});
     }
     return out;
   }
@@ -64,15 +80,23 @@ TaskDescription loadTaskDescription(const std::string& path) {
   d.urdf = resolve(path, P.text(P.required(robot, "urdf", "robot"), "robot.urdf"));
   d.base_link = P.text(P.required(robot, "base", "robot"), "robot.base");
   d.tip_link = P.text(P.required(robot, "tip", "robot"), "robot.tip");
-  if (robot["tool_offset"].IsDefined()) d.tool_offset = P.pose(robot["tool_offset"], "robot.tool_offset");
+  if (robot["tool_offset"].IsDefined()) {
+    d.tool_offset = P.pose(robot["tool_offset"], "robot.tool_offset");
+    if (!(d.tool_offset.p.norm() <= kMaxToolLength)) {
+      P.fail(robot["tool_offset"], outOfRange("robot.tool_offset.position length (m)", d.tool_offset.p.norm(), 0.0,
+                                              kMaxToolLength, "a tool on a flange is at most about 1 m long"));
+    }
+  }
   const YAML::Node acc = P.required(robot, "joint_acceleration", "robot");
   if (acc.IsSequence()) {
     d.joint_acceleration = P.list(acc, "robot.joint_acceleration");
     for (double a : d.joint_acceleration) {
       if (!(a > 0.0)) P.fail(acc, "robot.joint_acceleration values must be > 0 (rad/s^2)");
     }
+    P.allWithin(acc, d.joint_acceleration, "robot.joint_acceleration (rad/s^2)", 0.01, kMaxJointAcceleration, kWhyAcceleration);
   } else {
     d.joint_acceleration = {P.positive(acc, "robot.joint_acceleration (rad/s^2)")};
+    P.allWithin(acc, d.joint_acceleration, "robot.joint_acceleration (rad/s^2)", 0.01, kMaxJointAcceleration, kWhyAcceleration);
   }
 
   // model
@@ -106,8 +130,12 @@ TaskDescription loadTaskDescription(const std::string& path) {
       for (double w : d.bump_widths) {
         if (!(w > 0.0)) P.fail(def["widths"], "deformation.widths must be > 0");
       }
+      P.allWithin(def["widths"], d.bump_widths, "deformation.widths (in s)", 1e-3, 1.0,
+                  "a bump is a part of the path s in [0, 1]");
     }
-    if (def["overlap"].IsDefined()) d.bump_overlap = P.positive(def["overlap"], "deformation.overlap");
+    if (def["overlap"].IsDefined()) {
+      d.bump_overlap = P.within(def["overlap"], "deformation.overlap", 1e-3, 100.0, "an overlap factor of neighbouring bumps");
+    }
   }
 
   // hulls
@@ -127,14 +155,20 @@ TaskDescription loadTaskDescription(const std::string& path) {
   // distances
   if (const YAML::Node n = root["distances"]; n.IsDefined()) {
     P.allowKeys(n, {"threshold", "influence"}, "distances");
-    if (n["threshold"].IsDefined()) d.d_th = P.nonNegative(n["threshold"], "distances.threshold (m)");
-    if (n["influence"].IsDefined()) d.influence = P.positive(n["influence"], "distances.influence (m)");
+    if (n["threshold"].IsDefined()) d.d_th = P.within(n["threshold"], "distances.threshold (m)", 0.0, kMaxDistance, kWhyDistance);
+    if (n["influence"].IsDefined()) {
+      d.influence = P.within(n["influence"], "distances.influence (m)", 1e-3, kMaxDistance, kWhyDistance);
+    }
   }
   // profile
   const YAML::Node prof = P.required(root, "profile", "the task file");
   P.allowKeys(prof, {"v_max", "a_max"}, "profile");
   d.profile.v_max = P.positive(P.required(prof, "v_max", "profile"), "profile.v_max (1/s)");
   d.profile.a_max = P.positive(P.required(prof, "a_max", "profile"), "profile.a_max (1/s^2)");
+  d.profile.v_max = P.within(prof["v_max"], "profile.v_max (1/s)", 1e-3, 10.0,
+                             "s runs from 0 to 1: an approach of 0.1 s to 1000 s");
+  d.profile.a_max = P.within(prof["a_max"], "profile.a_max (1/s^2)", 1e-4, 100.0,
+                             "s runs from 0 to 1: reaching v_max in no less than about 10 ms");
   // gains (optional; Table I defaults)
   if (const YAML::Node n = root["gains"]; n.IsDefined()) {
     ConstraintGains& g = d.gains;
@@ -153,25 +187,39 @@ TaskDescription loadTaskDescription(const std::string& path) {
     for (const Entry& e : entries) {
       if (!n[e.key].IsDefined()) continue;
       // k5 is the only gain the paper sets to 0 (eq. 13 has no feedback term).
-      *e.value = std::string(e.key) == "k5" ? P.nonNegative(n[e.key], std::string("gains.") + e.key)
-                                            : P.positive(n[e.key], std::string("gains.") + e.key);
+      const std::string key = e.key, what = "gains." + key;
+      *e.value = key == "k5" ? P.nonNegative(n[e.key], what) : P.positive(n[e.key], what);
+      if (key == "regularisation") {
+        *e.value = P.within(n[e.key], what, 1e-12, 1.0, "a regularisation keeps H positive definite; above 1 it outweighs the task");
+      } else if (key[0] == 'k') {
+        // A feedback gain k (1/s) above the cycle rate overshoots in one cycle (k dt > 1).
+        *e.value = P.within(n[e.key], what + " (1/s)", 0.0, 1000.0, "a feedback gain above 1/dt = 1000 1/s overshoots in one cycle");
+      } else {
+        *e.value = P.within(n[e.key], what, 1e-9, 1e6, "weights of more than 1e6 : 1 ruin the QP's conditioning");
+      }
     }
   }
   // cycle
   if (const YAML::Node n = root["cycle"]; n.IsDefined()) {
     P.allowKeys(n, {"period"}, "cycle");
     d.dt = P.positive(P.required(n, "period", "cycle"), "cycle.period (s)");
+    d.dt = P.within(n["period"], "cycle.period (s)", 1e-4, 0.1, "a joint-space controller cycles at 10 Hz to 10 kHz");
   }
   // monitors
   if (const YAML::Node n = root["monitors"]; n.IsDefined()) {
     P.allowKeys(n, {"goal_position_tolerance", "goal_orientation_tolerance", "stall_timeout"}, "monitors");
     if (n["goal_position_tolerance"].IsDefined()) {
-      d.goal_position_tol = P.positive(n["goal_position_tolerance"], "monitors.goal_position_tolerance (m)");
+      d.goal_position_tol = P.within(n["goal_position_tolerance"], "monitors.goal_position_tolerance (m)", 1e-6, 0.1,
+                                     "a goal is reached to micrometres .. 10 cm");
     }
     if (n["goal_orientation_tolerance"].IsDefined()) {
-      d.goal_orientation_tol = P.positive(n["goal_orientation_tolerance"], "monitors.goal_orientation_tolerance (rad)");
+      d.goal_orientation_tol = P.within(n["goal_orientation_tolerance"], "monitors.goal_orientation_tolerance (rad)",
+                                        1e-6, 0.5, "an orientation tolerance above 0.5 rad (29 deg) accepts any grasp");
     }
-    if (n["stall_timeout"].IsDefined()) d.stall_timeout = P.positive(n["stall_timeout"], "monitors.stall_timeout (s)");
+    if (n["stall_timeout"].IsDefined()) {
+      d.stall_timeout = P.within(n["stall_timeout"], "monitors.stall_timeout (s)", 0.01, 600.0,
+                                 "a stall is noticed within 10 ms .. 10 min");
+    }
   }
   // skin
   if (const YAML::Node n = root["skin"]; n.IsDefined()) {
@@ -184,10 +232,18 @@ TaskDescription loadTaskDescription(const std::string& path) {
       c.line = lineOf(n[i]);
       c.link = P.text(P.required(n[i], "link", w), w + ".link");
       const auto xyz = P.numbers(P.required(n[i], "position", w), 3, w + ".position");
+      P.allWithin(n[i]["position"], xyz, w + ".position (m)", -kMaxHullOffset, kMaxHullOffset,
+                  "a skin cell sits on its link, within 1.5 m of the link frame");
       c.offset.p = Vec3(xyz[0], xyz[1], xyz[2]);
       c.offset.R = P.orientation(n[i], w);
-      if (n[i]["influence"].IsDefined()) c.influence = P.positive(n[i]["influence"], w + ".influence (m)");
-      if (n[i]["stop_distance"].IsDefined()) c.stop_distance = P.nonNegative(n[i]["stop_distance"], w + ".stop_distance (m)");
+      if (n[i]["influence"].IsDefined()) {
+        c.influence = P.within(n[i]["influence"], w + ".influence (m)", 1e-3, kMaxDistance,
+                               "proximity skins sense millimetres to about 1 m");
+      }
+      if (n[i]["stop_distance"].IsDefined()) {
+        c.stop_distance = P.within(n[i]["stop_distance"], w + ".stop_distance (m)", 0.0, kMaxDistance,
+                                   "proximity skins sense millimetres to about 1 m");
+      }
       if (c.stop_distance >= c.influence) P.fail(n[i], w + ": stop_distance must be smaller than influence");
       d.skin.push_back(c);
     }

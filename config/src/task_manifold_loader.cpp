@@ -1,5 +1,6 @@
 #include "ramo/config/task_manifold_loader.hpp"
 
+#include "ramo/config/file_check.hpp"
 #include "ramo/config/yaml_reader.hpp"
 
 #include <cmath>
@@ -10,6 +11,15 @@
 
 namespace ramo::config {
 namespace {
+
+// Plausibility limits (docs/task-format.md, "Plausible values").
+constexpr double kMaxObjectDistance = 5.0;  // m from the robot base
+constexpr const char* kWhyObject = "no serial arm reaches farther than about 4.7 m: an object farther away is a unit or frame error";
+constexpr double kMaxSurfaceRadius = 1.0;  // m
+constexpr double kMaxSurfaceSize = 2.0;    // m
+constexpr const char* kWhySurface =
+    "a grasped or picked surface is millimetres to 1 m in radius and at most 2 m across (a radius of 40 is mm written as m)";
+constexpr double kMaxToolTranslation = 0.5;  // m
 
 class Parser : public YamlReader {
  public:
@@ -27,10 +37,12 @@ class Parser : public YamlReader {
       const YAML::Node size = required(n, "size", where);
       const auto v = numbers(size, 2, where + ".size");
       if (!(v[0] > 0.0 && v[1] > 0.0)) fail(size, where + ".size must be > 0");
+      allWithin(size, v, where + ".size (m)", 1e-4, kMaxSurfaceSize, kWhySurface);
       s.size_x = v[0];
       s.size_y = v[1];
       if (n["center"].IsDefined()) {
         const auto c = numbers(n["center"], 3, where + ".center");
+        allWithin(n["center"], c, where + ".center (m)", -kMaxSurfaceSize, kMaxSurfaceSize, kWhySurface);
         s.center = Vec3(c[0], c[1], c[2]);
       }
       return s;
@@ -39,7 +51,10 @@ class Parser : public YamlReader {
       allowKeys(n, {"type", "radius", "height"}, where + " (disk)");
       Disk s;
       s.radius = positive(required(n, "radius", where), where + ".radius");
-      if (n["height"].IsDefined()) s.height = number(n["height"], where + ".height");
+      s.radius = within(n["radius"], where + ".radius (m)", 1e-4, kMaxSurfaceRadius, kWhySurface);
+      if (n["height"].IsDefined()) {
+        s.height = within(n["height"], where + ".height (m)", -kMaxSurfaceSize, kMaxSurfaceSize, kWhySurface);
+      }
       return s;
     }
     if (type == CylinderSide::kName) {
@@ -47,12 +62,15 @@ class Parser : public YamlReader {
       CylinderSide s;
       s.radius = positive(required(n, "radius", where), where + ".radius");
       s.height = positive(required(n, "height", where), where + ".height");
+      s.radius = within(n["radius"], where + ".radius (m)", 1e-4, kMaxSurfaceRadius, kWhySurface);
+      s.height = within(n["height"], where + ".height (m)", 1e-4, kMaxSurfaceSize, kWhySurface);
       return s;
     }
     if (type == Sphere::kName) {
       allowKeys(n, {"type", "radius"}, where + " (sphere)");
       Sphere s;
       s.radius = positive(required(n, "radius", where), where + ".radius");
+      s.radius = within(n["radius"], where + ".radius (m)", 1e-4, kMaxSurfaceRadius, kWhySurface);
       return s;
     }
     if (type == BoxFace::kName) {
@@ -61,6 +79,7 @@ class Parser : public YamlReader {
       const YAML::Node size = required(n, "size", where);
       const auto v = numbers(size, 3, where + ".size");
       if (!(v[0] > 0.0 && v[1] > 0.0 && v[2] > 0.0)) fail(size, where + ".size must be > 0");
+      allWithin(size, v, where + ".size (m)", 1e-4, kMaxSurfaceSize, kWhySurface);
       s.size = Vec3(v[0], v[1], v[2]);
       const YAML::Node face = required(n, "face", where);
       const std::string f = text(face, where + ".face");
@@ -137,6 +156,10 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
   const YAML::Node object = P.required(root, "object", "the task file");
   P.allowKeys(object, {"pose", "surface", "bounds", "preferred"}, "object");
   d.object_pose = P.pose(P.required(object, "pose", "object"), "object.pose");
+  if (!(d.object_pose.p.norm() <= kMaxObjectDistance)) {
+    P.fail(object["pose"]["position"], outOfRange("object.pose.position: distance from the robot base (m)",
+                                                  d.object_pose.p.norm(), 0.0, kMaxObjectDistance, kWhyObject));
+  }
   d.surface = P.surface(P.required(object, "surface", "object"));
   const SurfaceDomain dom = d.surface.domain();
 
@@ -217,6 +240,11 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
     P.boundsMap(tb, tool_names, "tool.bounds", b, l);
     for (std::size_t i = 0; i < tool_names.size(); ++i) {
       if (!b[i]) P.fail(tb, "tool.bounds: missing bounds for tool DOF '" + tool_names[i] + "'");
+      const bool translation = d.tool[i].kind == ToolDofKind::kTranslation;
+      const double lim = translation ? kMaxToolTranslation : 2.0 * kPi;
+      P.allWithin(tb[tool_names[i]], {b[i]->first, b[i]->second}, "tool.bounds." + tool_names[i] + (translation ? " (m)" : " (rad)"),
+                  -lim, lim,
+                  translation ? "a tool translates at most 0.5 m along its axis" : "a tool rotates at most one turn either way");
       bounds[2 + i] = b[i];
     }
   } else if (tool["bounds"].IsDefined()) {
@@ -288,13 +316,10 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
 }
 
 TaskManifoldDescription loadTaskManifoldDescription(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "cannot open task file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readInputFile(path, "task file");
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "malformed YAML: " + e.msg);
   }

@@ -9,6 +9,9 @@
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
+#include "ramo/config/file_check.hpp"
+#include "ramo/config/yaml_reader.hpp"
+
 namespace ramo::config {
 namespace {
 
@@ -68,11 +71,7 @@ Pose toPose(const urdf::Pose& p) {
 }  // namespace
 
 ChainDescription loadUrdfChain(const std::string& path, const std::string& base_link, const std::string& tip_link) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "cannot open URDF file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string xml = ss.str();
+  const std::string xml = readInputFile(path, "URDF file");
 
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -121,6 +120,10 @@ ChainDescription loadUrdfChain(const std::string& path, const std::string& base_
     const std::string& child = links_up[i];
     const int line = lineOf(lines.joint, j.name);
     const Pose origin = toPose(j.parent_to_joint_origin_transform);
+    if (!(origin.p.norm() <= 5.0) || !origin.R.allFinite()) {
+      throw ConfigError(path, line, outOfRange("joint '" + j.name + "' <origin xyz> length (m)", origin.p.norm(), 0.0, 5.0,
+                                               "one link of an arm is at most 5 m long"));
+    }
     switch (j.type) {
       case urdf::Joint::FIXED:
         pending = pending * origin;
@@ -141,6 +144,24 @@ ChainDescription loadUrdfChain(const std::string& path, const std::string& base_
         }
         if (!(jd.limits.velocity > 0.0)) {
           throw ConfigError(path, line, "joint '" + j.name + "' needs a positive <limit velocity> (rad/s or m/s)");
+        }
+        // Plausibility (docs/task-format.md, "Plausible values"): revolute joints turn at
+        // most +-2 turns (int32 CSP counts, cable wraps) and at most 20 rad/s; prismatic
+        // axes are at most 10 m long and 10 m/s fast; a link is at most 5 m.
+        const bool rev = jd.type == JointType::kRevolute;
+        const double pos_max = rev ? 4.0 * 3.14159265358979323846 : 10.0, vel_max = rev ? 20.0 : 10.0;
+        const char* unit = rev ? "rad" : "m";
+        if (!(std::abs(jd.limits.lower) <= pos_max && std::abs(jd.limits.upper) <= pos_max)) {
+          throw ConfigError(path, line, outOfRange("joint '" + j.name + "' <limit lower/upper> (" + unit + ")",
+                                                   std::max(std::abs(jd.limits.lower), std::abs(jd.limits.upper)), -pos_max,
+                                                   pos_max, rev ? "a revolute joint turns at most two turns either way"
+                                                                : "a linear axis is at most 10 m long"));
+        }
+        if (!(jd.limits.velocity <= vel_max)) {
+          throw ConfigError(path, line, outOfRange("joint '" + j.name + "' <limit velocity> (" + std::string(unit) + "/s)",
+                                                   jd.limits.velocity, 0.0, vel_max,
+                                                   rev ? "industrial arm joints turn at up to ~10 rad/s"
+                                                       : "linear axes move at up to a few m/s"));
         }
         d.joints.push_back(jd);
         pending = Pose::identity();

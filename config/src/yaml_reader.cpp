@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
+
+#include "ramo/config/file_check.hpp"
 
 namespace ramo::config {
 
@@ -46,11 +49,17 @@ bool parseNumber(std::string s, double& out) {
   return true;
 }
 
+std::string outOfRange(const std::string& what, double value, double lo, double hi, const std::string& why) {
+  std::ostringstream os;
+  os << what << " = " << value << " is outside the plausible range [" << lo << ", " << hi << "]";
+  if (!why.empty()) os << ": " << why;
+  return os.str();
+}
+
 YAML::Node loadYamlFile(const std::string& path) {
+  const std::string text = readInputFile(path, "YAML file");
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, 0, "cannot open file");
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
@@ -98,6 +107,20 @@ double YamlReader::nonNegative(const YAML::Node& n, const std::string& what) con
   const double v = number(n, what);
   if (!(v >= 0.0)) fail(n, what + " must be >= 0, got " + n.Scalar());
   return v;
+}
+
+double YamlReader::within(const YAML::Node& n, const std::string& what, double lo, double hi,
+                          const std::string& why) const {
+  const double v = number(n, what);
+  allWithin(n, {v}, what, lo, hi, why);
+  return v;
+}
+
+void YamlReader::allWithin(const YAML::Node& n, const std::vector<double>& v, const std::string& what, double lo,
+                           double hi, const std::string& why) const {
+  for (double x : v) {
+    if (!(x >= lo && x <= hi)) fail(n, outOfRange(what, x, lo, hi, why));
+  }
 }
 
 int YamlReader::integer(const YAML::Node& n, const std::string& what) const {

@@ -107,6 +107,14 @@ Demonstration parseDemonstrationCsv(std::string_view text, const std::string& na
         throw LearnError(name, line_no, std::string("column '") + kColumns[k] + "' is " + std::string(cell) +
                                             " (NaN and Inf are not allowed)");
       }
+      // Plausibility (docs/learning.md): a demonstration lies in the robot's cell and lasts
+      // less than an hour; 1e308 is a typo that would dominate every eigenvalue.
+      const double lim = k == 0 ? 3600.0 : 10.0;
+      if (!(std::abs(v[k]) <= lim)) {
+        throw LearnError(name, line_no, std::string("column '") + kColumns[k] + "' = " + std::string(cell) +
+                                            " is outside the plausible range [-" + (k == 0 ? "3600 s" : "10 m") + ", " +
+                                            (k == 0 ? "3600 s" : "10 m") + "] of a demonstration in a robot cell");
+      }
     }
     if (!d.t.empty() && !(v[0] > d.t.back())) {
       std::ostringstream os;

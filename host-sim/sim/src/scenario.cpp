@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "ramo/config/file_check.hpp"
 #include "ramo/config/yaml_reader.hpp"
 
 namespace ramo::sim {
@@ -33,6 +34,12 @@ namespace {
 
 using config::YamlReader;
 
+// Plausibility limits (docs/scenario-format.md, "Plausible values"): a simulated cell.
+constexpr double kCell = 10.0;      // m: every position within 10 m of the robot base
+constexpr double kMaxRadius = 2.0;  // m
+constexpr double kMaxSize = 5.0;    // m
+constexpr const char* kWhyCell = "a robot cell: positions within 10 m of the base, solids up to 2 m radius and 5 m across";
+
 class Loader {
  public:
   explicit Loader(const std::string& path) : r_(path), dir_(std::filesystem::path(path).parent_path()) {}
@@ -41,7 +48,9 @@ class Loader {
     const std::string rel = r_.text(n, what);
     std::filesystem::path p(rel);
     if (p.is_relative()) p = dir_ / p;
-    if (!std::filesystem::exists(p)) r_.fail(n, what + ": file '" + p.string() + "' does not exist");
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(p, ec)) || ec) r_.fail(n, what + ": file '" + p.string() + "' does not exist");
+    if (const std::string e = config::inputFileProblem(p.string()); !e.empty()) r_.fail(n, what + ": '" + p.string() + "' " + e);
     return p.lexically_normal().string();
   }
 
@@ -51,6 +60,7 @@ class Loader {
     if (kind == "sphere") {
       s.kind = ShapeKind::kSphere;
       s.size = Vec3(r_.positive(r_.required(map, "radius", where), where + ".radius"), 0.0, 0.0);
+      s.size.x() = r_.within(map["radius"], where + ".radius (m)", 1e-4, kMaxRadius, kWhyCell);
     } else if (kind == "box") {
       s.kind = ShapeKind::kBox;
       const YAML::Node n = r_.required(map, "size", where);
@@ -58,11 +68,14 @@ class Loader {
       for (double x : v) {
         if (!(x > 0.0)) r_.fail(n, where + ".size: every edge must be > 0 m");
       }
+      r_.allWithin(n, v, where + ".size (m)", 1e-4, kMaxSize, kWhyCell);
       s.size = Vec3(v[0], v[1], v[2]);
     } else if (kind == "cylinder") {
       s.kind = ShapeKind::kCylinder;
       s.size = Vec3(r_.positive(r_.required(map, "radius", where), where + ".radius"),
                     r_.positive(r_.required(map, "length", where), where + ".length"), 0.0);
+      s.size.x() = r_.within(map["radius"], where + ".radius (m)", 1e-4, kMaxRadius, kWhyCell);
+      s.size.y() = r_.within(map["length"], where + ".length (m)", 1e-4, kMaxSize, kWhyCell);
     } else {
       r_.fail(map["shape"], where + ".shape: '" + kind + "' is not one of sphere, box, cylinder");
     }
@@ -79,6 +92,7 @@ class Loader {
       Waypoint p;
       p.t = r_.nonNegative(r_.required(w, "t", wi), wi + ".t");
       const std::vector<double> v = r_.numbers(r_.required(w, "position", wi), 3, wi + ".position");
+      r_.allWithin(w["position"], v, wi + ".position (m)", -kCell, kCell, kWhyCell);
       p.position = Vec3(v[0], v[1], v[2]);
       if (!out.empty() && !(p.t > out.back().t)) r_.fail(w["t"], wi + ".t: waypoint times must increase");
       out.push_back(p);
@@ -155,7 +169,7 @@ class Loader {
       MovingSolid m;
       m.name = "hand";
       m.shape.kind = ShapeKind::kSphere;
-      m.shape.size = Vec3(h["radius"] ? r_.positive(h["radius"], "hand.radius") : 0.04, 0.0, 0.0);
+      m.shape.size = Vec3(h["radius"] ? r_.within(h["radius"], "hand.radius (m)", 1e-3, 0.5, "a hand or arm is up to 0.5 m across") : 0.04, 0.0, 0.0);
       m.path = path(r_.required(h, "path", "hand"), "hand.path");
       visible(h, m, "hand");
       m.in_cloud = h["in_cloud"] ? r_.boolean(h["in_cloud"], "hand.in_cloud") : false;
@@ -179,6 +193,7 @@ class Loader {
       s.initial_joints = r_.numbers(j, j.size(), "initial.joints");
     } else if (n["tool_position"]) {
       const std::vector<double> p = r_.numbers(n["tool_position"], 3, "initial.tool_position");
+      r_.allWithin(n["tool_position"], p, "initial.tool_position (m)", -kCell, kCell, kWhyCell);
       s.initial_tool_position = Vec3(p[0], p[1], p[2]);
       if (n["rpy"] || n["quaternion"]) s.initial_tool_orientation = r_.orientation(n, "initial");
       if (n["seed"]) {
@@ -193,7 +208,11 @@ class Loader {
 
   void object(const YAML::Node& n, Scenario& s) const {
     r_.allowKeys(n, {"pose", "shape", "radius", "size", "length", "moves"}, "object");
-    if (n["pose"]) s.object_pose = r_.pose(n["pose"], "object.pose");
+    if (n["pose"]) {
+      s.object_pose = r_.pose(n["pose"], "object.pose");
+      r_.allWithin(n["pose"], {s.object_pose->p.x(), s.object_pose->p.y(), s.object_pose->p.z()}, "object.pose.position (m)",
+                   -kCell, kCell, kWhyCell);
+    }
     if (n["shape"]) s.object_shape = shape(n, "object");
     if (n["moves"]) {
       const YAML::Node m = n["moves"];
@@ -206,6 +225,8 @@ class Loader {
         mv.t = r_.nonNegative(r_.required(m[i], "t", w), w + ".t");
         mv.duration = m[i]["duration"] ? r_.nonNegative(m[i]["duration"], w + ".duration") : 0.0;
         mv.pose = r_.pose(r_.required(m[i], "pose", w), w + ".pose");
+        r_.allWithin(m[i]["pose"], {mv.pose.p.x(), mv.pose.p.y(), mv.pose.p.z()}, w + ".pose.position (m)", -kCell, kCell,
+                     kWhyCell);
         if (mv.t < last) r_.fail(m[i]["t"], w + ".t: moves must not overlap (start after the previous one ends)");
         last = mv.t + mv.duration;
         s.object_moves.push_back(mv);
@@ -219,11 +240,13 @@ class Loader {
       const YAML::Node b = n["bin"];
       r_.allowKeys(b, {"centre", "floor_z", "size", "height", "wall", "floor"}, "scene.bin");
       const std::vector<double> c = r_.numbers(r_.required(b, "centre", "scene.bin"), 2, "scene.bin.centre");
-      const double floor_z = r_.number(r_.required(b, "floor_z", "scene.bin"), "scene.bin.floor_z");
+      const double floor_z = r_.within(r_.required(b, "floor_z", "scene.bin"), "scene.bin.floor_z (m)", -kCell, kCell, kWhyCell);
       const std::vector<double> sz = r_.numbers(r_.required(b, "size", "scene.bin"), 2, "scene.bin.size");
       if (!(sz[0] > 0.0 && sz[1] > 0.0)) r_.fail(b["size"], "scene.bin.size: [sx, sy] > 0 m");
-      const double h = r_.positive(r_.required(b, "height", "scene.bin"), "scene.bin.height");
-      const double w = b["wall"] ? r_.positive(b["wall"], "scene.bin.wall") : 0.01;
+      r_.allWithin(b["size"], sz, "scene.bin.size (m)", 1e-3, kMaxSize, kWhyCell);
+      r_.allWithin(b["centre"], c, "scene.bin.centre (m)", -kCell, kCell, kWhyCell);
+      const double h = r_.within(r_.required(b, "height", "scene.bin"), "scene.bin.height (m)", 1e-3, kMaxSize, kWhyCell);
+      const double w = b["wall"] ? r_.within(b["wall"], "scene.bin.wall (m)", 1e-4, 0.5, "a bin wall is up to 0.5 m thick") : 0.01;
       const bool floor = b["floor"] ? r_.boolean(b["floor"], "scene.bin.floor") : true;
       auto add = [&](const std::string& name, const Vec3& size, const Vec3& centre) {
         SceneSolid so;
@@ -255,14 +278,16 @@ class Loader {
           const YAML::Node sn = r_.required(e, "size", w);
           const std::vector<double> v = r_.numbers(sn, 3, w + ".size");
           if (!(v[0] > 0 && v[1] > 0 && v[2] > 0)) r_.fail(sn, w + ".size: every edge must be > 0 m");
+          r_.allWithin(sn, v, w + ".size (m)", 1e-4, kMaxSize, kWhyCell);
           so.shape.size = Vec3(v[0], v[1], v[2]);
           so.pose.R = r_.orientation(e, w);
         } else {
           r_.allowKeys(e, {"name", "radius", "position", "in_cloud"}, w);
           so.shape.kind = ShapeKind::kSphere;
-          so.shape.size = Vec3(r_.positive(r_.required(e, "radius", w), w + ".radius"), 0.0, 0.0);
+          so.shape.size = Vec3(r_.within(r_.required(e, "radius", w), w + ".radius (m)", 1e-4, kMaxRadius, kWhyCell), 0.0, 0.0);
         }
         const std::vector<double> p = r_.numbers(r_.required(e, "position", w), 3, w + ".position");
+        r_.allWithin(e["position"], p, w + ".position (m)", -kCell, kCell, kWhyCell);
         so.pose.p = Vec3(p[0], p[1], p[2]);
         so.name = e["name"] ? r_.text(e["name"], w + ".name") : std::string(boxes ? "box_" : "sphere_") + std::to_string(i);
         if (e["in_cloud"]) so.in_cloud = r_.boolean(e["in_cloud"], w + ".in_cloud");
@@ -283,7 +308,10 @@ class Loader {
       r_.allowKeys(c, {"rate", "points_per_m2", "noise", "seed", "include_object", "max_points", "latency"}, "sensors.cloud");
       if (c["rate"]) s.cloud.rate_hz = r_.positive(c["rate"], "sensors.cloud.rate");
       if (c["points_per_m2"]) s.cloud.points_per_m2 = r_.nonNegative(c["points_per_m2"], "sensors.cloud.points_per_m2");
-      if (c["noise"]) s.cloud.noise_m = r_.nonNegative(c["noise"], "sensors.cloud.noise");
+      if (c["noise"]) s.cloud.noise_m = r_.within(c["noise"], "sensors.cloud.noise (m)", 0.0, 0.1, "depth sensors are accurate to centimetres");
+      if (c["points_per_m2"]) {
+        s.cloud.points_per_m2 = r_.within(c["points_per_m2"], "sensors.cloud.points_per_m2", 0.0, 1e7, "1e7 points/m^2 is a point every 0.3 mm");
+      }
       if (c["seed"]) s.cloud.seed = seedOf(r_, c["seed"], "sensors.cloud.seed");
       if (c["include_object"]) s.cloud.include_object = r_.boolean(c["include_object"], "sensors.cloud.include_object");
       if (c["max_points"]) {
@@ -292,7 +320,7 @@ class Loader {
           r_.fail(c["max_points"], "sensors.cloud.max_points: 0 .. 131072 (the compiled cloud capacity)");
         }
       }
-      if (c["latency"]) s.cloud.latency_s = r_.nonNegative(c["latency"], "sensors.cloud.latency");
+      if (c["latency"]) s.cloud.latency_s = r_.within(c["latency"], "sensors.cloud.latency (s)", 0.0, 10.0, "perception latency is ms .. s");
       if (s.cloud.rate_hz > 1000.0) r_.fail(c["rate"], "sensors.cloud.rate: at most the cycle rate, 1000 Hz");
     }
     if (const YAML::Node o = n["object_pose"]) {
@@ -325,6 +353,7 @@ class Loader {
       FaultEvent e;
       e.line = config::lineOf(f);
       e.t = r_.nonNegative(r_.required(f, "t", w), w + ".t");
+      if (e.t > s.duration_s) r_.fail(f["t"], w + ".t = " + f["t"].Scalar() + " s is after the scenario's duration");
       const YAML::Node tn = r_.required(f, "type", w);
       const std::string type = r_.text(tn, w + ".type");
       auto need = [&](const char* key) { return r_.text(r_.required(f, key, w), w + "." + key); };
@@ -401,7 +430,7 @@ class Loader {
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw config::ConfigError(path, 0, "cannot open file");
+  config::requireInputFile(path, "scenario file");
   return Loader(path).load();
 }
 

@@ -20,6 +20,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 [[nodiscard]] std::string join(const std::vector<std::string>& v);
 /// Parses "1.5", "pi", "-pi/2", "0.25*pi", "3*pi/4". False if it is not a number.
 [[nodiscard]] bool parseNumber(std::string s, double& out);
+/// "<what> = <value> is outside the plausible range [lo, hi]: <why>" (every loader's wording).
+[[nodiscard]] std::string outOfRange(const std::string& what, double value, double lo, double hi, const std::string& why);
 /// Reads and parses a YAML file; a syntax error becomes ConfigError with its line.
 [[nodiscard]] YAML::Node loadYamlFile(const std::string& path);
 
@@ -36,6 +38,13 @@ class YamlReader {
   [[nodiscard]] double number(const YAML::Node& n, const std::string& what) const;
   [[nodiscard]] double positive(const YAML::Node& n, const std::string& what) const;
   [[nodiscard]] double nonNegative(const YAML::Node& n, const std::string& what) const;
+  /// A number in [lo, hi]: the plausibility limits documented with each format (docs/*-format.md).
+  /// `what` names the key and its unit; `why` says what a real cell can have (in the error).
+  [[nodiscard]] double within(const YAML::Node& n, const std::string& what, double lo, double hi,
+                              const std::string& why) const;
+  /// Each of `v` (read from `n`) in [lo, hi]; the error names the first one outside.
+  void allWithin(const YAML::Node& n, const std::vector<double>& v, const std::string& what, double lo, double hi,
+                 const std::string& why) const;
   [[nodiscard]] int integer(const YAML::Node& n, const std::string& what) const;
   [[nodiscard]] bool boolean(const YAML::Node& n, const std::string& what) const;
   [[nodiscard]] std::vector<double> numbers(const YAML::Node& n, std::size_t count, const std::string& what) const;
