@@ -237,6 +237,18 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
       bool enabled = true;
       for (int j = 0; j < kJ; ++j) enabled = enabled && drive(j).status().operational();
       if (enabled) {
+        // Start-up state check: a joint measured outside its limits (a wrong offset_rad or
+        // counts per radian, a robot moved by hand past a limit) is never commanded.
+        const double m = options_.start_limit_margin;
+        for (int j = 0; j < kJ && refusal_.joint < 0; ++j) {
+          if (!drive(j).status().position_valid || !(q_[j] >= lower_[j] - m && q_[j] <= upper_[j] + m)) {
+            refusal_ = {j, q_[j], lower_[j], upper_[j], m};
+          }
+        }
+        if (refusal_.joint >= 0) {
+          safeStop(fw_fault::kJointLimits);
+          break;
+        }
         target_ = q_;
         target_v_.setZero();
         commanding_ = true;

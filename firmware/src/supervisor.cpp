@@ -30,6 +30,7 @@ const char* fwFaultText(std::uint32_t bit) {
     case fw_fault::kSignal: return "stop signal";
     case fw_fault::kStartUp: return "drive start-up";
     case fw_fault::kTaskStart: return "task start refused";
+    case fw_fault::kJointLimits: return "joint outside its limits at start-up";
     default: return "?";
   }
 }

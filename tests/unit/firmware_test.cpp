@@ -399,6 +399,58 @@ TEST(Firmware, DriveStartUpFailureStopsWithoutCommanding) {
   EXPECT_FALSE(rig.app->commanding());
 }
 
+// Start-up state check (issue 19): a joint measured outside its URDF limits (plus the stated
+// margin, FirmwareOptions::start_limit_margin) before Ready is refused: the drives are
+// disabled, nothing is commanded, and the refusal names the joint, its value and its limits.
+TEST(FirmwareStartUp, AJointOutsideItsLimitsIsRefusedBeforeReady) {
+  // The elbow's limits tightened to [-0.5, 0.5] rad; the rig powers it on at ~1.9 rad.
+  test::FirmwareRig rig({}, nullptr, [](config::Task<SuctionDims>& t) {
+    t.chain.lower[2] = -0.5;
+    t.chain.upper[2] = 0.5;
+  });
+  const int n = rig.stepUntilState(SupervisorState::kStopped, 3000);
+  ASSERT_LT(n, 3000) << firmware::toString(rig.app->state());
+  EXPECT_EQ(rig.app->cyclesIn(SupervisorState::kReady), 0u);
+  EXPECT_EQ(rig.app->cyclesIn(SupervisorState::kApproach), 0u);
+  EXPECT_NE(rig.app->faults() & fw_fault::kJointLimits, 0u);
+  EXPECT_FALSE(rig.app->commanding());
+  const firmware::StartUpRefusal& r = rig.app->startUpRefusal();
+  EXPECT_EQ(r.joint, 2);
+  EXPECT_NEAR(r.value, rig.q0[2], 1e-4);
+  EXPECT_DOUBLE_EQ(r.upper, 0.5);
+  EXPECT_DOUBLE_EQ(r.lower, -0.5);
+  EXPECT_STREQ(firmware::fwFaultText(fw_fault::kJointLimits), "joint outside its limits at start-up");
+}
+
+TEST(FirmwareStartUp, AJointJustInsideTheMarginStartsAndAWrongOffsetIsRefused) {
+  test::FirmwareRig probe;  // for q0 and the joint names
+  // Within the margin: a limit 5 mrad below the measured elbow (margin 10 mrad) still starts.
+  {
+    const double q2 = probe.q0[2];
+    test::FirmwareRig rig({}, nullptr, [q2](config::Task<SuctionDims>& t) { t.chain.upper[2] = q2 - 0.005; });
+    EXPECT_LT(rig.stepUntilState(SupervisorState::kReady, 3000), 3000) << firmware::toString(rig.app->state());
+    EXPECT_EQ(rig.app->startUpRefusal().joint, -1);
+  }
+  // The issue's case: wrist_3 given offset_rad 10 in the firmware's bus file (the plant's
+  // encoder has the true one), so the joint measures ~10 rad beyond the truth, past +-2 pi.
+  auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
+  const config::BusConfig plant_bus = config::loadAndCheckBusConfig(test::firmwareSource("config/buses/ur10e_3bus.yaml"));
+  config::BusConfig fw_bus = plant_bus;
+  fw_bus.buses[2].drives[1].drive.scale.offset_rad += 10.0;
+  std::map<std::string, double> initial;
+  for (std::size_t j = 0; j < probe.names.size(); ++j) initial[probe.names[j]] = probe.q0[static_cast<Eigen::Index>(j)];
+  firmware::SimPlant plant(plant_bus, initial);
+  firmware::Application<SuctionDims> app(std::move(task), fw_bus, plant.firmwareBuses());
+  app.perception().publishObject(probe.object, 0);
+  firmware::SimulatedClock clock;
+  for (int k = 0; k < 3000 && app.state() != SupervisorState::kStopped; ++k) app.runCycle(clock, &plant);
+  EXPECT_EQ(app.state(), SupervisorState::kStopped);
+  EXPECT_EQ(app.cyclesIn(SupervisorState::kApproach), 0u);
+  EXPECT_NE(app.faults() & fw_fault::kJointLimits, 0u);
+  EXPECT_EQ(app.startUpRefusal().joint, 5);
+  EXPECT_GT(std::abs(app.startUpRefusal().value), 6.3);
+}
+
 TEST(Firmware, RefusesABusFileWhoseJointsDoNotMatchTheUrdf) {
   auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
   config::BusConfig bus = config::loadAndCheckBusConfig(test::firmwareSource("config/buses/ur10e_3bus.yaml"));

@@ -49,6 +49,19 @@ struct FirmwareOptions {
   /// ControllerConfig::clock_ns, so Outputs::timing is filled. Null (the default): no
   /// timing and no clock reads (when the task's ControllerConfig::clock_ns is null too).
   std::int64_t (*clock_ns)() = nullptr;
+  /// Start-up check (docs/firmware.md): before Ready every measured joint must lie within its
+  /// URDF limits widened by this margin (rad or m), else the drives are disabled and the
+  /// firmware stops with fw_fault::kJointLimits. 0.01 rad covers a safe stop's target landing
+  /// on the limit plus the drive's following error at rest; a wrong offset_rad or counts
+  /// per radian is far larger.
+  double start_limit_margin = 0.01;
+};
+
+/// Why the start-up check refused (Application::startUpRefusal()): joint index (-1: none),
+/// its measured position and its URDF limits, rad or m.
+struct StartUpRefusal {
+  int joint = -1;
+  double value = 0.0, lower = 0.0, upper = 0.0, margin = 0.0;
 };
 
 /// The time of one Application::cycle() by part, in ns (FirmwareOptions::clock_ns; all zero
@@ -137,6 +150,8 @@ class Application {
   [[nodiscard]] std::uint64_t controllerSteps() const { return controller_steps_; }
   /// Cycles spent in each state so far.
   [[nodiscard]] std::uint64_t cyclesIn(SupervisorState s) const { return state_cycles_[static_cast<std::size_t>(s)]; }
+  /// The first joint found outside its limits at start-up (fw_fault::kJointLimits); joint -1 when none.
+  [[nodiscard]] const StartUpRefusal& startUpRefusal() const { return refusal_; }
 
  private:
   struct JointMap {
@@ -164,6 +179,7 @@ class Application {
   std::uint64_t controller_steps_ = 0;
   SupervisorState state_ = SupervisorState::kBoot;
   std::array<std::uint64_t, 10> state_cycles_{};
+  StartUpRefusal refusal_;
   std::uint64_t state_since_ = 0;
   std::uint32_t faults_ = 0;
   bool stop_requested_ = false;

@@ -31,7 +31,8 @@ constexpr std::uint32_t kWatchdog = 1u << 6;          ///< a wake-up later than 
 constexpr std::uint32_t kSignal = 1u << 7;            ///< SIGINT / SIGTERM (or a stop request)
 constexpr std::uint32_t kStartUp = 1u << 8;           ///< drive start-up failed (boot / SDO / enable timeout, SDO abort)
 constexpr std::uint32_t kTaskStart = 1u << 9;         ///< Controller::start refused the measured state
-constexpr int kCount = 10;
+constexpr std::uint32_t kJointLimits = 1u << 10;      ///< a measured joint outside its URDF limits (+ margin) before Ready
+constexpr int kCount = 11;
 }  // namespace fw_fault
 /// Name of one fw_fault bit.
 [[nodiscard]] const char* fwFaultText(std::uint32_t bit);
