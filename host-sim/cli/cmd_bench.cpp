@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/firmware/rt_setup.hpp"
 #include "ramo/firmware/session.hpp"
@@ -775,6 +776,7 @@ int rerun(const BenchOptions& o, const SessionManifest& m, std::uint64_t target,
 int runBench(const BenchOptions& o) {
   const std::int64_t t_start = wallNs();
   if (!o.rerun.empty()) {
+    config::requireInputFile(o.rerun, "--rerun");  // a FIFO or directory: exit 2, no hang
     std::ifstream f(o.rerun);
     if (!f) {
       std::cerr << "ramo bench: cannot read " << o.rerun << "\n";

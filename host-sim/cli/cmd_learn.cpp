@@ -7,6 +7,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/config/model_loader.hpp"
 #include "ramo/learn/ppca.hpp"
 
@@ -33,6 +34,18 @@ int runLearn(const LearnCliOptions& o) {
     std::vector<learn::Demonstration> demos;
     demos.reserve(o.files.size());
     std::size_t rows = 0;
+    // Files first (docs/learning.md): regular files only, each demonstration once, and the
+    // output none of them; nothing is read before all of this holds.
+    for (std::size_t i = 0; i < o.files.size(); ++i) {
+      config::requireInputFile(o.files[i], "demonstration");
+      for (std::size_t k = 0; k < i; ++k) {
+        if (config::sameFile(o.files[i], o.files[k])) {
+          throw config::ConfigError(o.files[i], 0, "demonstration given twice (argument " + std::to_string(k + 1) + " is " +
+                                                       o.files[k] + "): each demonstration counts once");
+        }
+      }
+    }
+    config::requireOutputFile(o.output, "-o", o.files);
     for (const auto& f : o.files) {
       demos.push_back(learn::readDemonstrationCsv(f));
       rows += demos.back().t.size();

@@ -13,8 +13,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "ramo/config/error.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/core/qp/qp.hpp"
 
 namespace ramo::cli {
@@ -131,15 +134,36 @@ void parseProblem(const nlohmann::json& doc, Problem& p) {
   });
 }
 
+/// JSON text -> document; a key given twice in one object is refused (nlohmann keeps the
+/// last silently, so "H" twice would solve another problem than the one a reader sees).
+nlohmann::json parseUnique(const std::string& text) {
+  std::vector<std::vector<std::string>> keys;  // the keys seen so far, per open object
+  return nlohmann::json::parse(text, [&keys](int, nlohmann::json::parse_event_t ev, nlohmann::json& v) {
+    using E = nlohmann::json::parse_event_t;
+    if (ev == E::object_start) keys.emplace_back();
+    if (ev == E::object_end && !keys.empty()) keys.pop_back();
+    if (ev == E::key && !keys.empty()) {
+      const std::string k = v.get<std::string>();
+      for (const std::string& seen : keys.back()) {
+        if (seen == k) throw BadInput{"key \"" + k + "\" given twice in one object"};
+      }
+      keys.back().push_back(k);
+    }
+    return true;
+  });
+}
+
 int runQpSolve(const QpOptions& o) {
-  std::ifstream in(o.file);
-  if (!in) {
-    std::cerr << "ramo qp solve: cannot read " << o.file << "\n";
+  std::string text;
+  try {
+    text = config::readInputFile(o.file, "QP problem file");
+  } catch (const config::ConfigError& e) {
+    std::cerr << "ramo qp solve: " << e.what() << "\n";
     return kExitBadInput;
   }
   auto p = std::make_unique<Problem>();
   try {
-    const nlohmann::json doc = nlohmann::json::parse(in);
+    const nlohmann::json doc = parseUnique(text);
     parseProblem(doc, *p);
   } catch (const nlohmann::json::exception& e) {  // syntax errors, number overflow (1e999)
     std::cerr << "ramo qp solve: " << o.file << ": invalid JSON: " << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/hal/candump.hpp"
 #include "ramo/hal/canopen.hpp"
@@ -239,6 +240,7 @@ class Decoder {
 int runReplay(const ReplayOptions& o) {
   std::unique_ptr<config::BusConfig> cfg;
   if (!o.bus.empty()) cfg = std::make_unique<config::BusConfig>(config::loadBusConfig(o.bus));
+  config::requireInputFile(o.log, "candump log");  // a FIFO or directory: exit 2, no hang
   std::ifstream in(o.log, std::ios::binary);
   if (!in) {
     std::cerr << "ramo replay: cannot read " << o.log << "\n";

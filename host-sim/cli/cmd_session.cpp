@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/firmware/session.hpp"
 
 namespace ramo::cli {
@@ -54,8 +55,20 @@ ReplaySummary replayAny(const firmware::SessionManifest& m, std::uint64_t cycles
   throw config::ConfigError(m.task_file, 0, std::to_string(dofs) + " tool DOF; ramo is built for 1 (suction) or 3 (gripper)");
 }
 
+/// The files a session names must be regular files (gzopen of a FIFO would block).
+void checkSessionFiles(const firmware::SessionManifest& m) {
+  config::requireInputFile((fs::path(m.dir) / m.bus_log).string(), "session bus_log");
+  config::requireInputFile((fs::path(m.dir) / m.perception).string(), "session perception");
+}
+
 int runReplay(const SessionCliOptions& o) {
   const firmware::SessionManifest m = firmware::loadSessionManifest(o.dir);
+  checkSessionFiles(m);
+  if (!o.stream_out.empty()) {
+    config::requireOutputFile(o.stream_out, "--stream",
+                              {(fs::path(m.dir) / m.bus_log).string(), (fs::path(m.dir) / m.perception).string(),
+                               (fs::path(m.dir) / "session.yaml").string(), m.task_file, m.bus_file});
+  }
   const ReplaySummary s = replayAny(m, o.cycles);
   if (!o.stream_out.empty()) firmware::writeGzipFile(o.stream_out, s.stream);
   const std::string golden_path = m.golden.empty() ? std::string() : (fs::path(m.dir) / m.golden).string();
@@ -125,6 +138,7 @@ int runReplay(const SessionCliOptions& o) {
 
 int runInfo(const SessionCliOptions& o) {
   const firmware::SessionManifest m = firmware::loadSessionManifest(o.dir);
+  checkSessionFiles(m);
   const auto records = firmware::readPerceptionLog((fs::path(m.dir) / m.perception).string());
   std::size_t objects = 0, clouds = 0, points_max = 0;
   for (const firmware::PerceptionRecord& r : records) {

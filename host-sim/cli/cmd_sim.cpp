@@ -3,7 +3,12 @@
 
 #include <iostream>
 
+#include <filesystem>
+#include <vector>
+
 #include "commands.hpp"
+#include "ramo/config/error.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/sim/report.hpp"
 #include "ramo/sim/simulator.hpp"
 
@@ -19,6 +24,17 @@ int runSim(const SimCliOptions& o) {
   const sim::Scenario sc = sim::loadScenario(o.scenario);  // ConfigError -> exit 2 (main)
   sim::SimOptions so;
   so.out_dir = o.out.empty() ? sim::defaultOutDir(sc) : o.out;
+  // The output folder and the files a run writes into it: never over a device, a FIFO or
+  // a folder of that name, never over one of the run's inputs (file_check.hpp).
+  if (std::error_code ec; std::filesystem::exists(so.out_dir, ec) && !std::filesystem::is_directory(so.out_dir, ec)) {
+    throw config::ConfigError(so.out_dir, 0, "--out: exists and is not a directory");
+  }
+  const std::vector<std::string> inputs = {o.scenario, sc.task_file, sc.bus_file};
+  for (const char* name : {"signals.csv", "bus.log", "metrics.json", "report_data.json", "report.html", "session.yaml",
+                           "bus.log.gz", "perception.bin.gz", "golden.txt.gz"}) {
+    const std::string f = (std::filesystem::path(so.out_dir) / name).string();
+    if (std::error_code ec; std::filesystem::exists(so.out_dir, ec)) config::requireOutputFile(f, "--out", inputs);
+  }
   so.realtime = o.realtime;
   so.record = o.record;
   so.progress = !o.quiet && isatty(STDERR_FILENO) != 0;

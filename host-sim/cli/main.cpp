@@ -22,7 +22,13 @@ int main(int argc, char** argv) {
     std::cerr << "ramo: " << e.what() << "\n";
     return ramo::cli::kExitBadInput;
   } catch (const std::exception& e) {
+    // Anything else thrown out of a command is an input the command could not use (a
+    // directory read as a file, a symlink loop, a full disk for an output): exit 2, never 1
+    // ("ran, expectation not met") and never an abort.
     std::cerr << "ramo: error: " << e.what() << "\n";
-    return ramo::cli::kExitFailed;
+    return ramo::cli::kExitBadInput;
+  } catch (...) {
+    std::cerr << "ramo: error: unknown exception\n";
+    return ramo::cli::kExitBadInput;
   }
 }
