@@ -107,6 +107,7 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
   const Pose object = task->object_pose;
   std::vector<std::unique_ptr<hal::CanBus>> owned;
   std::vector<hal::CanBus*> buses;
+  std::size_t replay_frames = 0;
   for (const config::BusEntry& e : bus.buses) {
     if (!a.replay.empty()) {
       std::string error;
@@ -115,6 +116,16 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
         std::fprintf(stderr, "ramo-firmware: %s\n", error.c_str());
         return 2;
       }
+      if (buses.empty()) {  // the same file for every bus: say what is wrong with it once
+        if (const std::string d = firmware::replayDiagnostics(a.replay, *r); !d.empty()) {
+          std::fprintf(stderr, "ramo-firmware: WARNING: %s: %s\n", a.replay.c_str(), d.c_str());
+        }
+      }
+      if (r->size() == 0) {
+        std::fprintf(stderr, "ramo-firmware: WARNING: %s holds no frame for bus %s (%s)\n", a.replay.c_str(),
+                     e.name.c_str(), e.interface.c_str());
+      }
+      replay_frames += r->size();
       buses.push_back(r.get());
       owned.push_back(std::move(r));
     } else {
@@ -128,8 +139,18 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
       owned.push_back(std::move(s));
     }
   }
+  if (!a.replay.empty() && replay_frames == 0) {
+    std::string ifaces;
+    for (const config::BusEntry& e : bus.buses) ifaces += (ifaces.empty() ? "" : ", ") + e.interface;
+    std::fprintf(stderr, "ramo-firmware: %s: no frame received on any configured bus (%s): nothing to replay\n",
+                 a.replay.c_str(), ifaces.c_str());
+    return 2;
+  }
   std::unique_ptr<firmware::SessionRecorder> recorder;
   if (!a.record.empty()) {
+    if (std::error_code ec; std::filesystem::exists(a.record, ec) && !std::filesystem::is_directory(a.record, ec)) {
+      throw config::ConfigError(a.record, 0, "--record: exists and is not a directory");
+    }
     if (a.record_mb == 0) throw config::ConfigError(a.record, 0, "--record-mb must be positive");
     recorder = std::make_unique<firmware::SessionRecorder>(a.record, buses, bus, a.record_mb << 20);
     buses = recorder->buses();
@@ -239,6 +260,14 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
     const std::uint32_t bit = 1u << b;
     if ((app->faults() & bit) != 0u) std::fprintf(stderr, "ramo-firmware: safe stop reason: %s\n", firmware::fwFaultText(bit));
   }
+  if (const firmware::StartUpRefusal& r = app->startUpRefusal(); r.joint >= 0) {
+    std::fprintf(stderr,
+                 "ramo-firmware: refused to start: joint %s measures %.6f, outside its URDF limits [%.6f, %.6f] "
+                 "(margin %.3f); check offset_rad, counts_per_rad and direction in %s\n",
+                 app->task().chain.description.joints[static_cast<std::size_t>(r.joint)].name.c_str(), r.value, r.lower,
+                 r.upper, r.margin, a.bus.c_str());
+    return 2;
+  }
   std::fprintf(stderr,
                "ramo-firmware: commanded motion: %llu cycles in approach, max joint displacement %.6f rad, max joint "
                "speed %.6f rad/s\n",
@@ -282,6 +311,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "ramo-firmware: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {  // e.g. std::ios_base::failure, std::filesystem::filesystem_error
+    std::fprintf(stderr, "ramo-firmware: error: %s\n", e.what());
+    return 2;
+  } catch (...) {
+    std::fprintf(stderr, "ramo-firmware: error: unknown exception\n");
     return 2;
   }
 }

@@ -1,5 +1,6 @@
 #include "ramo/hal/candump_replay_bus.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,11 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
   std::size_t pos = 0;
   CandumpRecord rec;
   bool have_first = false;
+  std::int64_t prev_us = 0;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\r' && c != '\t') || u >= 0x7f) ++binary_bytes_;
+  }
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -22,8 +28,13 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
     if (r == CandumpParseResult::kBlank) continue;
     if (r != CandumpParseResult::kOk) {
       issues_.push_back({lines_, r});
+      if (end == text.size()) truncated_ = true;  // the last line, without its newline
       continue;
     }
+    if (have_first && rec.time_us < prev_us) {
+      if (backwards_++ == 0) first_backwards_line_ = lines_;
+    }
+    prev_us = rec.time_us;
     // The time base is the log's first record, before any filter: one log, one clock. (It
     // used to be the first *selected* record, so skip_tx_lines or an interface whose first
     // frame came later shifted every frame earlier by the skipped lead.)
@@ -41,6 +52,11 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
 
 std::unique_ptr<CandumpReplayBus> CandumpReplayBus::open(const std::string& path, CandumpReplayOptions options,
                                                          std::string& error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {  // before opening: a FIFO would block the open
+    error = "cannot read candump log " + path + ": not a regular file";
+    return nullptr;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot read candump log " + path;

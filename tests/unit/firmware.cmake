@@ -12,11 +12,13 @@ if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
   ramo_add_test(test_firmware_udp SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_udp_test.cpp LIBS ramo::firmware LABELS unit)
 endif()
 if(TARGET ramo_firmware)
-  # The command line end to end against an empty log: start-up, the drives never answer,
-  # --cycles 50 stops cleanly (exit 0) and prints the cycle statistics.
+  # The command line end to end against an empty log (issue 19): a log with no frame for
+  # any configured bus is refused at start-up (exit 2), and /dev/null, a device, is refused
+  # before it is opened. (Before, both ran 50 cycles of "drive start-up".)
   add_test(NAME cli_firmware_replay_empty
-    COMMAND ramo-firmware --task ${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml
-            --bus ${PROJECT_SOURCE_DIR}/config/buses/ur10e_3bus.yaml --replay /dev/null --cycles 50)
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo-firmware>
+            "-DARGS=--task;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--bus;${PROJECT_SOURCE_DIR}/config/buses/ur10e_3bus.yaml;--replay;/dev/null;--cycles;50"
+            -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
   set_tests_properties(cli_firmware_replay_empty PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "cycles 5[0-9], overruns")
+    PASS_REGULAR_EXPRESSION "exit 2 as expected: .*/dev/null: candump log is a character device")
 endif()

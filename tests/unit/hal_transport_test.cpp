@@ -311,6 +311,26 @@ TEST(CandumpReplay, MissingFileIsReported) {
   EXPECT_NE(err.find("/nonexistent/x.log"), std::string::npos);
 }
 
+// Issue 19: what is wrong with a log is counted, with the first line, for the replay's
+// diagnostics (firmware/replay.hpp): time going backwards, a last line cut short, binary.
+TEST(CandumpReplay, CountsTimeGoingBackwardsATruncatedLastLineAndBinaryBytes) {
+  const std::string log = "(1.000000) can0 123#00\n(0.500000) can0 123#01\n(2.000000) can0 123#02\n(0.1) can0 123#0";
+  CandumpReplayBus bus(log);
+  EXPECT_EQ(bus.size(), 3u);
+  EXPECT_EQ(bus.timeBackwards(), 1u);
+  EXPECT_EQ(bus.firstTimeBackwardsLine(), 2u);
+  EXPECT_TRUE(bus.truncated());
+  EXPECT_EQ(bus.malformedLines(), 1u);
+  EXPECT_EQ(bus.binaryBytes(), 0u);
+  const std::string bin("(1.000000) can0 123#00\n\x01\xff\xfe\n", 27);
+  CandumpReplayBus b2(bin);
+  EXPECT_EQ(b2.binaryBytes(), 3u);
+  EXPECT_FALSE(b2.truncated());
+  std::string err;
+  EXPECT_EQ(CandumpReplayBus::open("/tmp", {}, err), nullptr);  // a directory: refused, not read
+  EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
+}
+
 TEST(VirtualBus, DeliversToOtherNodesInOrder) {
   VirtualMedium m;
   VirtualBus& a = m.attach("a");

@@ -10,6 +10,8 @@
 #include <memory>
 #include <string>
 
+#include "ramo/config/error.hpp"
+#include "ramo/config/file_check.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
 
 namespace ramo::firmware {
@@ -22,10 +24,42 @@ inline hal::CandumpReplayOptions replayOptions(const std::string& iface) {
   return o;
 }
 
-/// Opens `path` for interface `iface`; nullptr with `error` set when unreadable.
+/// What is wrong with a replay log, in one line ("" when nothing): malformed lines (count,
+/// the first line and why), a last line cut short, binary bytes, time going backwards.
+inline std::string replayDiagnostics(const std::string& path, const hal::CandumpReplayBus& bus) {
+  std::string out;
+  const auto add = [&out](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+  if (!bus.issues().empty()) {
+    const hal::CandumpIssue& first = bus.issues().front();
+    add(std::to_string(bus.malformedLines()) + " of " + std::to_string(bus.linesRead()) +
+        " lines malformed, the first at " + path + ":" + std::to_string(first.line) + " (" +
+        hal::toString(first.result) + ")");
+  }
+  if (bus.truncated()) add("the last line " + std::to_string(bus.linesRead()) + " is cut short (the log is truncated)");
+  if (bus.binaryBytes() != 0) add(std::to_string(bus.binaryBytes()) + " non-text bytes (a binary file?)");
+  if (bus.timeBackwards() != 0) {
+    add("time goes backwards " + std::to_string(bus.timeBackwards()) + " times, first at " + path + ":" +
+        std::to_string(bus.firstTimeBackwardsLine()));
+  }
+  return out;
+}
+
+/// Opens `path` for interface `iface`; nullptr with `error` set when it is not a readable
+/// regular file (config/file_check.hpp: a directory, FIFO or device is refused without
+/// being opened). The caller reports replayDiagnostics() and refuses a log with no frame
+/// for any configured bus.
 inline std::unique_ptr<hal::CandumpReplayBus> openReplay(const std::string& path, const std::string& iface,
                                                          std::string& error) {
-  return hal::CandumpReplayBus::open(path, replayOptions(iface), error);
+  if (const std::string p = config::inputFileProblem(path); !p.empty()) {
+    error = path + ": candump log " + p;
+    return nullptr;
+  }
+  try {
+    return std::make_unique<hal::CandumpReplayBus>(config::readInputFile(path, "candump log"), replayOptions(iface));
+  } catch (const config::ConfigError& e) {
+    error = e.what();
+    return nullptr;
+  }
 }
 
 }  // namespace ramo::firmware

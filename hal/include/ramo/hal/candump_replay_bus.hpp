@@ -63,12 +63,25 @@ class CandumpReplayBus final : public CanBus {
   [[nodiscard]] const std::vector<CandumpIssue>& issues() const { return issues_; }
   /// Lines read (including blank and malformed ones).
   [[nodiscard]] std::size_t linesRead() const { return lines_; }
+  /// Well-formed records (any interface) whose time is earlier than the record before them,
+  /// and the 1-based line of the first (0 when none): a log spliced or reordered.
+  [[nodiscard]] std::size_t timeBackwards() const { return backwards_; }
+  [[nodiscard]] std::size_t firstTimeBackwardsLine() const { return first_backwards_line_; }
+  /// The text does not end in a newline and its last line is malformed: the log was cut
+  /// mid-line (a recorder killed, a disk full).
+  [[nodiscard]] bool truncated() const { return truncated_; }
+  /// Bytes that are neither printable ASCII nor whitespace (a binary file given as a log).
+  [[nodiscard]] std::size_t binaryBytes() const { return binary_bytes_; }
 
  private:
   std::vector<CandumpRecord> records_;
   std::vector<CandumpIssue> issues_;
   std::size_t next_ = 0;
   std::size_t lines_ = 0;
+  std::size_t backwards_ = 0;
+  std::size_t first_backwards_line_ = 0;
+  std::size_t binary_bytes_ = 0;
+  bool truncated_ = false;
   std::int64_t first_us_ = 0;
   std::int64_t now_us_ = 0;
   const CandumpRecord* last_ = nullptr;
