@@ -14,6 +14,7 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
   CandumpRecord rec;
   bool have_first = false;
   std::int64_t prev_us = 0;
+  bool last_malformed = false;  // the last non-blank line
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
     if ((u < 0x20 && c != '\n' && c != '\r' && c != '\t') || u >= 0x7f) ++binary_bytes_;
@@ -28,9 +29,10 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
     if (r == CandumpParseResult::kBlank) continue;
     if (r != CandumpParseResult::kOk) {
       issues_.push_back({lines_, r});
-      if (end == text.size()) truncated_ = true;  // the last line, without its newline
+      last_malformed = true;
       continue;
     }
+    last_malformed = false;
     if (have_first && rec.time_us < prev_us) {
       if (backwards_++ == 0) first_backwards_line_ = lines_;
     }
@@ -46,6 +48,8 @@ CandumpReplayBus::CandumpReplayBus(std::string_view text, CandumpReplayOptions o
     if (options.skip_tx_lines && rec.direction == 'T') continue;
     records_.push_back(rec);
   }
+  // Frames, then a malformed last line: the log was cut (with or without its newline).
+  truncated_ = last_malformed && have_first;
   if (!records_.empty() && name_.empty()) name_ = std::string(records_.front().ifaceName());
   if (name_.empty()) name_ = "replay";
 }

@@ -322,7 +322,7 @@ TEST(CandumpReplay, CountsTimeGoingBackwardsATruncatedLastLineAndBinaryBytes) {
   EXPECT_TRUE(bus.truncated());
   EXPECT_EQ(bus.malformedLines(), 1u);
   EXPECT_EQ(bus.binaryBytes(), 0u);
-  const std::string bin("(1.000000) can0 123#00\n\x01\xff\xfe\n", 27);
+  const std::string bin("(1.000000) can0 123#00\n\x01\xff\xfe\n(2.000000) can0 123#01\n", 50);
   CandumpReplayBus b2(bin);
   EXPECT_EQ(b2.binaryBytes(), 3u);
   EXPECT_FALSE(b2.truncated());

@@ -35,7 +35,7 @@ inline std::string replayDiagnostics(const std::string& path, const hal::Candump
         " lines malformed, the first at " + path + ":" + std::to_string(first.line) + " (" +
         hal::toString(first.result) + ")");
   }
-  if (bus.truncated()) add("the last line " + std::to_string(bus.linesRead()) + " is cut short (the log is truncated)");
+  if (bus.truncated()) add("the last line is malformed after well-formed frames (the log is truncated)");
   if (bus.binaryBytes() != 0) add(std::to_string(bus.binaryBytes()) + " non-text bytes (a binary file?)");
   if (bus.timeBackwards() != 0) {
     add("time goes backwards " + std::to_string(bus.timeBackwards()) + " times, first at " + path + ":" +

@@ -67,8 +67,8 @@ class CandumpReplayBus final : public CanBus {
   /// and the 1-based line of the first (0 when none): a log spliced or reordered.
   [[nodiscard]] std::size_t timeBackwards() const { return backwards_; }
   [[nodiscard]] std::size_t firstTimeBackwardsLine() const { return first_backwards_line_; }
-  /// The text does not end in a newline and its last line is malformed: the log was cut
-  /// mid-line (a recorder killed, a disk full).
+  /// Well-formed records, then a malformed last (non-blank) line: the log was cut mid-line
+  /// (a recorder killed, a disk full).
   [[nodiscard]] bool truncated() const { return truncated_; }
   /// Bytes that are neither printable ASCII nor whitespace (a binary file given as a log).
   [[nodiscard]] std::size_t binaryBytes() const { return binary_bytes_; }
