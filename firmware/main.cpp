@@ -122,7 +122,8 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
         }
       }
       if (r->size() == 0) {
-        std::fprintf(stderr, "ramo-firmware: WARNING: %s holds no frame for bus %s (%s)\n", a.replay.c_str(),
+        // A note, not a WARNING: a recording of a run without skin traffic is normal.
+        std::fprintf(stderr, "ramo-firmware: note: %s holds no frame for bus %s (%s)\n", a.replay.c_str(),
                      e.name.c_str(), e.interface.c_str());
       }
       replay_frames += r->size();

@@ -13,6 +13,8 @@
 namespace ramo::config {
 namespace {
 
+constexpr const char* kMissing = "does not exist";
+
 std::string kindProblem(const struct stat& st) {
   if (S_ISREG(st.st_mode)) return "";
   if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
@@ -25,7 +27,7 @@ std::string kindProblem(const struct stat& st) {
 
 std::string errnoProblem(int e) {
   switch (e) {
-    case ENOENT: return "cannot open: no such file";
+    case ENOENT: return kMissing;
     case ELOOP: return "is a symbolic link loop (too many levels of symbolic links)";
     case EACCES: return "permission denied";
     case ENOTDIR: return "a component of the path is not a directory";
@@ -46,7 +48,9 @@ std::string inputFileProblem(const std::string& path) {
 }
 
 void requireInputFile(const std::string& path, const std::string& what) {
-  if (const std::string p = inputFileProblem(path); !p.empty()) throw ConfigError(path, 0, what + ": " + p);
+  const std::string p = inputFileProblem(path);
+  if (p == kMissing) throw ConfigError(path, 0, "cannot open " + what);  // the loaders' wording since issue 3
+  if (!p.empty()) throw ConfigError(path, 0, what + ": " + p);
 }
 
 std::string readInputFile(const std::string& path, const std::string& what) {

@@ -37,7 +37,7 @@ int runLearn(const LearnCliOptions& o) {
     // Files first (docs/learning.md): regular files only, each demonstration once, and the
     // output none of them; nothing is read before all of this holds.
     for (std::size_t i = 0; i < o.files.size(); ++i) {
-      config::requireInputFile(o.files[i], "demonstration");
+      config::requireInputFile(o.files[i], "demonstration file");
       for (std::size_t k = 0; k < i; ++k) {
         if (config::sameFile(o.files[i], o.files[k])) {
           throw config::ConfigError(o.files[i], 0, "demonstration given twice (argument " + std::to_string(k + 1) + " is " +

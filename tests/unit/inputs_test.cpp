@@ -220,7 +220,7 @@ TEST(FileCheck, RefusesDirectoriesFifosDevicesAndLoopsWithoutBlocking) {
   EXPECT_NE(config::inputFileProblem(fifo).find("FIFO"), std::string::npos);
   EXPECT_NE(config::inputFileProblem("/dev/null").find("character device"), std::string::npos);
   EXPECT_NE(config::inputFileProblem(loop).find("loop"), std::string::npos);
-  EXPECT_NE(config::inputFileProblem((tmpDir() / "none").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(config::inputFileProblem((tmpDir() / "none").string()).find("does not exist"), std::string::npos);
   // Every loader goes through it: a FIFO without a writer is an error at once, not a hang.
   EXPECT_NE(errorOf([&] { (void)config::loadTaskDescription(fifo); }).find("FIFO"), std::string::npos);
   EXPECT_NE(errorOf([&] { (void)config::loadBusConfig(fifo); }).find("FIFO"), std::string::npos);
