@@ -137,11 +137,19 @@ std::uint32_t Application<D>::driveFaults() {
 template <class D>
 void Application<D>::rateLimit(const VecJ& v_wanted) {
   // Velocity- and acceleration-limited integration of the position target: never a jump.
+  // Last, the position limits on the target itself: the controller keeps the *measured*
+  // position stoppable (row 8), and a drive that lags its target lets the target run
+  // v * lag past a limit (issue 19: 66 counts); here the target, which is what the drives
+  // are sent and what a safe stop integrates, stays stoppable inside the limits too.
+  // Bit-identical wherever this bound does not bind (away from the limits).
+  VecJ lb, ub;
+  stoppableVelocityBounds<kJ>(target_, lower_, upper_, v_max_, a_max_, dt_, lb, ub);
   for (int j = 0; j < kJ; ++j) {
     double v = std::isfinite(v_wanted[j]) ? v_wanted[j] : 0.0;
     v = std::clamp(v, -v_max_[j], v_max_[j]);
     const double dv = a_max_[j] * dt_;
     v = std::clamp(v, target_v_[j] - dv, target_v_[j] + dv);
+    v = std::clamp(v, std::min(lb[j], 0.0), std::max(ub[j], 0.0));
     target_v_[j] = v;
     target_[j] += v * dt_;
   }

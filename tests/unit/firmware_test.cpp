@@ -221,6 +221,74 @@ TEST(FirmwareFault, DriveFaultWhileAJointBrakesOntoItsLimitStopsInsideTheLimits)
   EXPECT_EQ(rig.app->targetVelocity().norm(), 0.0);
 }
 
+// Issue 19: with the elbow's upper limit tightened to 2.06 rad (the rig starts it at
+// 2.0265) a plain approach commanded a target past it (2.060394 rad, 66 counts, in ramo
+// sim). The controller's row 8 keeps the *measured* position stoppable, and with a drive
+// that lags its target (plant drive_lag) the target runs ahead of it by v * lag. The
+// firmware's rate limiter therefore also bounds each target by its own stoppable speed
+// (stoppableVelocityBounds on target_, the position the drives are sent).
+/// One run of the elbow-limit case: the plant's drive lag, a drive fault (wrist_2 following
+/// error) injected at `fault_cycle` (-1: none); returns the highest elbow target and the
+/// cycle it was first within 5 mrad of the limit (-1: never).
+struct ElbowRun {
+  double highest = -1e9;
+  int near_cycle = -1;
+  SupervisorState final_state = SupervisorState::kBoot;
+};
+ElbowRun runElbowAtATightenedLimit(const test::FirmwareRig& probe, double upper, double lag, int fault_cycle) {
+  auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
+  task->chain.upper[2] = upper;
+  const config::BusConfig bus = config::loadAndCheckBusConfig(test::firmwareSource("config/buses/ur10e_3bus.yaml"));
+  std::map<std::string, double> initial;
+  for (std::size_t j = 0; j < probe.names.size(); ++j) initial[probe.names[j]] = probe.q0[static_cast<Eigen::Index>(j)];
+  firmware::SimPlantOptions po;
+  po.drive_lag_s = lag;
+  firmware::SimPlant plant(bus, initial, {}, po);
+  firmware::Application<SuctionDims> app(std::move(task), bus, plant.firmwareBuses());
+  app.perception().publishObject(probe.object, 0);
+  firmware::SimulatedClock clock;
+  ElbowRun r;
+  for (int k = 0; k < 9000 && app.state() != SupervisorState::kStopped && app.state() != SupervisorState::kDone; ++k) {
+    if (k == fault_cycle) plant.drive("wrist_2_joint").setFollowingError(true);
+    app.runCycle(clock, &plant);
+    if (!app.commanding()) continue;
+    r.highest = std::max(r.highest, app.targets()[2]);
+    if (r.near_cycle < 0 && app.targets()[2] > upper - 0.005) r.near_cycle = k;
+  }
+  r.final_state = app.state();
+  return r;
+}
+
+// Issue 19: with the elbow's upper limit tightened to 2.06 rad (the rig starts it at
+// 2.0265) a plain approach commanded a target past it (2.060394 rad, 66 counts, in ramo
+// sim), and so did a fault arriving while braking. The controller's row 8 keeps the
+// *measured* position stoppable; with drives that lag their targets (plant drive_lag) the
+// target ran ahead of it by v * lag (0.195 mrad at 2 ms, 0.781 mrad at 5 ms before the
+// fix). The firmware's rate limiter now also bounds each target by its own stoppable
+// speed (stoppableVelocityBounds on target_), so the safe stop starts stoppable too.
+// Property: over limits, lags and fault times around the approach to the limit.
+TEST(FirmwareLimits, ATargetNeverPassesATightenedLimitWithLaggingDrivesOrAFaultWhileBraking) {
+  test::FirmwareRig probe;  // q0 and the joint names
+  int runs = 0;
+  for (const double upper : {2.05, 2.06}) {
+    for (const double lag : {0.0, 0.002, 0.005}) {
+      const ElbowRun plain = runElbowAtATightenedLimit(probe, upper, lag, -1);
+      std::printf("limit %.2f, drive lag %.3f s: highest elbow target %.6f rad, near the limit at cycle %d\n", upper, lag,
+                  plain.highest, plain.near_cycle);
+      ASSERT_GE(plain.near_cycle, 0) << "the approach no longer comes near the limit: no test";
+      EXPECT_LE(plain.highest, upper + kLimitTol) << "lag " << lag;
+      ++runs;
+      for (const int dk : {-40, -10, 0, 10, 30, 80}) {
+        const ElbowRun f = runElbowAtATightenedLimit(probe, upper, lag, plain.near_cycle + dk);
+        EXPECT_EQ(f.final_state, SupervisorState::kStopped) << "fault at near + " << dk;
+        EXPECT_LE(f.highest, upper + kLimitTol) << "limit " << upper << ", lag " << lag << ", fault at near + " << dk;
+        ++runs;
+      }
+    }
+  }
+  EXPECT_EQ(runs, 42);
+}
+
 // A really infeasible QP while the arm moves (the kQpFallback case above only feeds a NaN
 // pose, which the controller rejects before its QP). The task's manifold is a disk of
 // R = 5 cm whose (u, v) box [0.04, 0.05]^2 lies outside the circle (|(u, v)| >= 5.7 cm):
