@@ -261,13 +261,13 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
     const std::uint32_t bit = 1u << b;
     if ((app->faults() & bit) != 0u) std::fprintf(stderr, "ramo-firmware: safe stop reason: %s\n", firmware::fwFaultText(bit));
   }
-  if (const firmware::StartUpRefusal& r = app->startUpRefusal(); r.joint >= 0) {
+  const firmware::StartUpRefusal& refusal = app->startUpRefusal();
+  if (const firmware::StartUpRefusal& r = refusal; r.joint >= 0) {
     std::fprintf(stderr,
                  "ramo-firmware: refused to start: joint %s measures %.6f, outside its URDF limits [%.6f, %.6f] "
                  "(margin %.3f); check offset_rad, counts_per_rad and direction in %s\n",
                  app->task().chain.description.joints[static_cast<std::size_t>(r.joint)].name.c_str(), r.value, r.lower,
                  r.upper, r.margin, a.bus.c_str());
-    return 2;
   }
   std::fprintf(stderr,
                "ramo-firmware: commanded motion: %llu cycles in approach, max joint displacement %.6f rad, max joint "
@@ -288,6 +288,7 @@ int runApp(const Args& a, const config::TaskDescription& desc) {
                    static_cast<unsigned long long>(recorder->linesDropped()), static_cast<unsigned long long>(recorded));
     }
   }
+  if (refusal.joint >= 0) return 2;  // bad input (a wrong offset, counts or direction), after the recording is closed
   return (app->faults() & ~firmware::fw_fault::kSignal) == 0u ? 0 : 1;
 }
 
