@@ -43,11 +43,8 @@ constexpr std::uint32_t kWatchdog = 1u << 6;          ///< a wake-up later than 
 constexpr std::uint32_t kSignal = 1u << 7;            ///< SIGINT / SIGTERM (or a stop request)
 constexpr std::uint32_t kStartUp = 1u << 8;           ///< drive start-up failed (boot / SDO / enable timeout, SDO abort)
 constexpr std::uint32_t kTaskStart = 1u << 9;         ///< Controller::start refused the measured state
-<<<<<<< HEAD
-constexpr std::uint32_t kBlocked = 1u << 11;          ///< held as blocked longer than FirmwareOptions::blocked_timeout_s
-=======
 constexpr std::uint32_t kJointLimits = 1u << 10;      ///< a measured joint outside its URDF limits (+ margin) before Ready
->>>>>>> wip/inputs
+constexpr std::uint32_t kBlocked = 1u << 11;          ///< held as blocked longer than FirmwareOptions::blocked_timeout_s
 constexpr int kCount = 12;
 }  // namespace fw_fault
 /// Name of one fw_fault bit.
