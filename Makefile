@@ -38,7 +38,9 @@ test-aarch64: deps
 	cmake --build --preset aarch64 -j $(JOBS)
 	ctest --preset aarch64 -j $(CTEST_JOBS)
 
+# The benchmarks are not in `all` (no test runs them): built here only.
 bench: build
+	cmake --build --preset release -j $(JOBS) --target ramo_benchmarks
 	scripts/run-benchmarks.sh build/release
 
 clean:

@@ -7,12 +7,44 @@ else()
   set(RAMO_SANITIZED ON)
 endif()
 
+# One precompiled header for every test executable (issue 20): the front end of gtest, gmock,
+# Eigen and controller.hpp was paid again by each of the ~55 test files of a preset. It is
+# built once in ramo_test_pch and reused (REUSE_FROM) by every ramo_add_test target, so all
+# of them must compile with the same flags as ramo_test_pch: the PCH is force-included
+# (-include) first in each test file, and GCC falls back to the real headers, with a warning
+# that -Werror turns into an error (-Winvalid-pch), if the flags ever differ. ccache caches
+# these compiles only with sloppiness pch_defines,time_macros (set below when ccache is the
+# launcher). RAMO_TEST_PCH=OFF compiles the tests without it.
+option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, controller.hpp) across the tests" ON)
+if(RAMO_TEST_PCH)
+  add_library(ramo_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.cpp)
+  target_link_libraries(ramo_test_pch PRIVATE ramo::core GTest::gtest_main GTest::gmock ramo::options)
+  target_compile_definitions(ramo_test_pch PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_precompile_headers(ramo_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
+                                                  <ramo/core/controller/controller.hpp>)
+  set(_ramo_test_launcher "")
+  if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+    set(_ramo_test_launcher ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+                            ${CMAKE_CXX_COMPILER_LAUNCHER})
+    set_target_properties(ramo_test_pch PROPERTIES CXX_COMPILER_LAUNCHER "${_ramo_test_launcher}")
+  endif()
+endif()
+
 # ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
 function(ramo_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(RAMO_TEST_PCH)
+    # ramo::core for the PCH's include path (controller.hpp), also in tests that use none of it.
+    target_link_libraries(${name} PRIVATE ramo::core)
+    target_precompile_headers(${name} REUSE_FROM ramo_test_pch)
+    target_compile_options(${name} PRIVATE -Winvalid-pch)
+    if(_ramo_test_launcher)
+      set_target_properties(${name} PROPERTIES CXX_COMPILER_LAUNCHER "${_ramo_test_launcher}")
+    endif()
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")

@@ -3,10 +3,16 @@ find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 
+# No test runs a benchmark, so they are not part of `all` (issue 20: `make test` built eight
+# of them on every run): `make bench` builds the target ramo_benchmarks, which depends on
+# every one, and runs them (scripts/run-benchmarks.sh).
+add_custom_target(ramo_benchmarks)
+
 # ramo_add_benchmark(name SOURCES ... LIBS ...)
 function(ramo_add_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
+  add_executable(${name} EXCLUDE_FROM_ALL ${B_SOURCES})
+  add_dependencies(ramo_benchmarks ${name})
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark ramo::options)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
