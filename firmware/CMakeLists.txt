@@ -1,4 +1,5 @@
-# ramo-firmware — supervisor, cycle executor, perception hand-off (issue 9).
+# ramo-firmware — supervisor, cycle executor, perception hand-off (issue 9). The simulated
+# plant and the session replay live in host-sim/plant (ramo::plant), not here.
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # recorded sessions are gzip files (session.hpp)
 file(GLOB RAMO_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -18,7 +18,7 @@
 #include "ramo/firmware/perception_udp.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/rt_setup.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/firmware/session_record.hpp"
 #include "ramo/firmware/signals.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
 #include "ramo/hal/socketcan_bus.hpp"

@@ -40,7 +40,7 @@
 #include "commands.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/firmware/rt_setup.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/simulator.hpp"
 
 #if defined(__has_include)

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 
 namespace ramo::cli {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "alloc_guard.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/scenario.hpp"
 #include "ramo/sim/simulator.hpp"
 

@@ -4,7 +4,7 @@
 # Not part of `all` (no test runs it): `cmake --build build/release --target ramo_record_firmware_session`.
 if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
   add_executable(ramo_record_firmware_session EXCLUDE_FROM_ALL ${CMAKE_CURRENT_LIST_DIR}/record_firmware_session.cpp)
-  target_link_libraries(ramo_record_firmware_session PRIVATE ramo::firmware ramo::options)
+  target_link_libraries(ramo_record_firmware_session PRIVATE ramo::firmware ramo::plant ramo::options)
   target_include_directories(ramo_record_firmware_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(ramo_record_firmware_session PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -2,7 +2,7 @@
 # against their golden command streams (bit for bit on x86-64, within a tolerance on
 # aarch64 under qemu) and the QP-work baseline; built wherever the firmware is.
 if(TARGET ramo_firmware)
-  ramo_add_test(test_replay_sessions SOURCES ${CMAKE_CURRENT_LIST_DIR}/session_replay_test.cpp LIBS ramo::firmware
+  ramo_add_test(test_replay_sessions SOURCES ${CMAKE_CURRENT_LIST_DIR}/session_replay_test.cpp LIBS ramo::plant
                 LABELS replay)
 endif()
 # Recording completeness: a simulator run recorded and replayed in process (host only).

@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 
 namespace {
 

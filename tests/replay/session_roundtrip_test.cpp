@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/scenario.hpp"
 #include "ramo/sim/simulator.hpp"
 

@@ -15,7 +15,7 @@
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
-#include "ramo/firmware/sim_plant.hpp"
+#include "ramo/plant/sim_plant.hpp"
 #include "ramo/hal/recording_bus.hpp"
 
 namespace ramo::test {

@@ -3,7 +3,7 @@
 # RAMO_BUILD_FIRMWARE=ON, where they run under qemu-aarch64). Tests that start threads stay
 # host-only: std::thread hangs under qemu-user on the CI host.
 if(TARGET ramo_firmware)
-  ramo_add_test(test_firmware SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_test.cpp LIBS ramo::firmware LABELS unit)
+  ramo_add_test(test_firmware SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_test.cpp LIBS ramo::firmware ramo::plant LABELS unit)
   target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   add_test(NAME cli_firmware_bad_args COMMAND ramo-firmware --bogus)
   set_tests_properties(cli_firmware_bad_args PROPERTIES LABELS unit WILL_FAIL ON)

@@ -1,4 +1,4 @@
-// Recorded-session files (firmware/include/ramo/firmware/session.hpp): the perception log
+// Recorded-session files (ramo/firmware/session_record.hpp, ramo/plant/session_replay.hpp): the perception log
 // round trip, bad input of every kind giving a ConfigError that names the file and the
 // line or record, the command-stream comparison (exact and with a tolerance) and the
 // capture bus.
@@ -13,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 #include "ramo/hal/virtual_bus.hpp"
 
 namespace {

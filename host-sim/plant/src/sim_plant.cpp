@@ -1,4 +1,4 @@
-#include "ramo/firmware/sim_plant.hpp"
+#include "ramo/plant/sim_plant.hpp"
 
 #include <algorithm>
 #include <stdexcept>
