@@ -1,5 +1,11 @@
 #include "ramo/firmware/supervisor.hpp"
 
+#include <cstdint>
+#include <limits>
+
+#include "ramo/core/controller/safe_stop.hpp"
+#include "ramo/firmware/application.hpp"
+
 namespace ramo::firmware {
 
 const char* toString(SupervisorState s) {
@@ -33,5 +39,145 @@ const char* fwFaultText(std::uint32_t bit) {
     default: return "?";
   }
 }
+
+// The supervisor of Application<D>::cycle() (its steps 3 and 4, docs/firmware.md): the
+// faults that stop whatever runs, the state machine boot -> configure -> enable -> ready ->
+// approach/hold -> done, and the safe stop -> quick stop -> stopped sequence on the
+// position targets. Called once per cycle after the buses are drained and in_ is filled;
+// it sets target_ / target_v_ for step 5 (encode). Allocation-free.
+template <class D>
+void Application<D>::supervise(std::int64_t now_ns, std::int64_t lateness_ns) {
+  std::int64_t (*const clock)() = clock_ns_;
+  // 3. Faults that stop whatever is running.
+  std::uint32_t stop = driveFaults();
+  if (options_.watchdog_s > 0.0 && static_cast<double>(lateness_ns) * 1e-9 > options_.watchdog_s) stop |= fw_fault::kWatchdog;
+  if (stop_requested_ || (options_.stop_flag != nullptr && options_.stop_flag->load(std::memory_order_relaxed))) {
+    stop |= fw_fault::kSignal;
+  }
+  if (stop != 0u) safeStop(stop);
+
+  // 4. The supervisor.
+  switch (state_) {
+    case SupervisorState::kBoot:
+      for (auto& m : masters_) m->startAll();
+      enter(SupervisorState::kConfigure);
+      break;
+    case SupervisorState::kConfigure: {
+      bool running = true;
+      for (int j = 0; j < kJ; ++j) running = running && drive(j).status().phase == hal::DrivePhase::kRunning;
+      if (running) {
+        for (auto& m : masters_) m->enableAll();
+        enter(SupervisorState::kEnable);
+      }
+      break;
+    }
+    case SupervisorState::kEnable: {
+      bool enabled = true;
+      for (int j = 0; j < kJ; ++j) enabled = enabled && drive(j).status().operational();
+      if (enabled) {
+        target_ = q_;
+        target_v_.setZero();
+        commanding_ = true;
+        enter(SupervisorState::kReady);
+      }
+      break;
+    }
+    case SupervisorState::kReady:
+      rateLimit(VecJ::Zero());
+      if (options_.start_when_ready && in_.object_known) {
+        in_.q = target_;  // start the task from the position the drives hold (no jump)
+        in_.qd.setZero();
+        // Warm-up: one discarded step from the started task, then start() again (it
+        // resets chi, the profile and the QP's warm start). The first step of a freshly
+        // built controller touches its storage and code for the first time and takes
+        // 3-5x a normal cycle (bench_controller, first_us: ~0.25 ms against ~0.05 ms);
+        // paying that here, in a cycle without motion, keeps the first Approach cycle
+        // like every other. Deterministic: the same inputs give the same warm-up.
+        const std::int64_t w0 = clock != nullptr ? clock() : 0;
+        bool started = ctl_->start(in_) == ControllerStatus::kOk;
+        if (started) {
+          ctl_->step(in_, warm_up_out_);
+          started = ctl_->start(in_) == ControllerStatus::kOk;
+        }
+        if (clock != nullptr) timing_.warm_up = clock() - w0;
+        if (started) {
+          enter(SupervisorState::kApproach);
+        } else {
+          safeStop(fw_fault::kTaskStart);
+        }
+      }
+      break;
+    case SupervisorState::kApproach:
+    case SupervisorState::kHold: {
+      const std::int64_t c0 = clock != nullptr ? clock() : 0;
+      ctl_->step(in_, out_);
+      if (clock != nullptr) {
+        timing_.controller = clock() - c0;
+        timing_.step = out_.timing;
+        timing_.stepped = true;
+      }
+      ++controller_steps_;
+      const FaultSet& f = out_.faults;
+      const bool qp_failed = f.has(Fault::kQpInfeasible) || f.has(Fault::kQpNumerical) || f.has(Fault::kNonFiniteInput) ||
+                             f.has(Fault::kNotStarted) || (f.has(Fault::kQpIterationLimit) && out_.fallback);
+      if (qp_failed) {
+        safeStop(fw_fault::kQpFallback);
+        break;
+      }
+      if (!in_.object_known) {
+        if (state_ != SupervisorState::kHold) {
+          enter(SupervisorState::kHold);
+          stale_since_ns_ = now_ns;
+        } else if (static_cast<double>(now_ns - stale_since_ns_) * 1e-9 > options_.hold_timeout_s) {
+          safeStop(fw_fault::kPerceptionStale);
+          break;
+        }
+      } else if (state_ == SupervisorState::kHold) {
+        enter(SupervisorState::kApproach);
+      }
+      rateLimit(out_.qd_cmd);
+      if (out_.goal_reached) enter(SupervisorState::kDone);
+      break;
+    }
+    case SupervisorState::kDone:
+      rateLimit(VecJ::Zero());
+      break;
+    case SupervisorState::kSafeStop:
+    case SupervisorState::kQuickStop:
+    case SupervisorState::kStopped:
+      break;
+  }
+  // Safe stop (possibly entered above in this cycle): deceleration within each joint's
+  // acceleration limit, synchronised unless that would carry a joint past its URDF limit
+  // (core/controller/safe_stop.hpp), then quick stop and disable. The stop is computed on
+  // the position targets, not the measured positions: target_ is what the drives are told
+  // to reach and it integrates exactly as target_ += v dt, the integration safeStopVelocity's
+  // stopping distance is exact for, so the last target (where the drives come to rest) is
+  // within the limits; the measured position lags the target by the drive's following
+  // error (room from it would be too large) and is stale or absent for a drive that faulted
+  // or fell silent, the very cases that start this stop.
+  if (state_ == SupervisorState::kSafeStop) {
+    const VecJ v = safeStopVelocity<kJ>(target_, lower_, upper_, a_max_, dt_, target_v_);
+    target_ += v * dt_;
+    target_v_ = v;
+    if ((v.array() == 0.0).all()) {
+      for (auto& m : masters_) {
+        for (std::size_t k = 0; k < m->size(); ++k) m->drive(k).quickStop();
+      }
+      enter(SupervisorState::kQuickStop);
+    }
+  } else if (state_ == SupervisorState::kQuickStop) {
+    if (cycle_ - state_since_ >= static_cast<std::uint64_t>(options_.quick_stop_cycles)) {
+      for (auto& m : masters_) {
+        for (std::size_t k = 0; k < m->size(); ++k) m->drive(k).disable();
+      }
+      enter(SupervisorState::kStopped);
+      commanding_ = false;
+    }
+  }
+}
+
+template void Application<SuctionDims>::supervise(std::int64_t, std::int64_t);
+template void Application<GripperDims>::supervise(std::int64_t, std::int64_t);
 
 }  // namespace ramo::firmware

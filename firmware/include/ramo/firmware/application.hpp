@@ -144,6 +144,8 @@ class Application {
   };
   void enter(SupervisorState s);
   void safeStop(std::uint32_t reason);
+  /// Steps 3 and 4 of cycle(): stop faults, the state machine, the safe stop (supervisor.cpp).
+  void supervise(std::int64_t now_ns, std::int64_t lateness_ns);
   std::uint32_t driveFaults();
   void rateLimit(const VecJ& v_wanted);
 
