@@ -30,13 +30,18 @@ if(RAMO_TEST_PCH)
   endif()
 endif()
 
-# ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+# ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [NO_PCH])
+# NO_PCH: compile without the shared PCH. GCC 12 at -O3 gives false -Wstringop-overflow /
+# -Warray-bounds errors inside libstdc++'s std::string::assign (tests/support/chains.hpp,
+# mixedSevenDescription()) when the PCH's headers come first: the four tests that call it
+# (test_chain, test_collision_hull, test_alloc_core, test_alloc_collision) compile clean in
+# their own include order, so they keep it rather than every test losing those warnings.
 function(ramo_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(RAMO_TEST_PCH)
+  if(RAMO_TEST_PCH AND NOT T_NO_PCH)
     # ramo::core for the PCH's include path (controller.hpp), also in tests that use none of it.
     target_link_libraries(${name} PRIVATE ramo::core)
     target_precompile_headers(${name} REUSE_FROM ramo_test_pch)

@@ -6,7 +6,7 @@ if(NOT RAMO_SANITIZED)
   target_link_libraries(ramo_alloc_guard PUBLIC Eigen3::Eigen PRIVATE ramo::options)
   target_compile_options(ramo_alloc_guard PRIVATE -Wno-missing-declarations)
   ramo_add_test(test_alloc_guard SOURCES alloc_guard_test.cpp LIBS ramo_alloc_guard LABELS alloc)
-  ramo_add_test(test_alloc_core SOURCES alloc_core_test.cpp LIBS ramo::core ramo_alloc_guard LABELS alloc)
+  ramo_add_test(test_alloc_core SOURCES alloc_core_test.cpp LIBS ramo::core ramo_alloc_guard LABELS alloc NO_PCH)  # NO_PCH: tests/CMakeLists.txt
 
   file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
   foreach(_f IN LISTS _ramo_fragments)

@@ -1,7 +1,8 @@
 # Collision (issue 6): hulls, point-cloud index and its hand-off, convex obstacles.
 ramo_add_test(test_collision_cloud SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/cloud_index_test.cpp LIBS ramo::core LABELS unit)
 ramo_add_test(test_collision_convex SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/convex_test.cpp LIBS ramo::core LABELS unit)
-ramo_add_test(test_collision_hull SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/hull_test.cpp LIBS ramo::core LABELS unit)
+ramo_add_test(test_collision_hull SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/hull_test.cpp LIBS ramo::core LABELS unit
+  NO_PCH)  # NO_PCH: tests/CMakeLists.txt
 # The hand-off stress test needs a second thread. Under qemu-aarch64 user mode on this
 # host even a trivial std::thread never runs (checked: create + join hangs), so the cross
 # build does not register it; run it natively on the target and under the tsan preset.
