@@ -37,3 +37,7 @@ if(RAMO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(RAMO_BUILD_TOOLS OR RAMO_BUILD_FIRMWARE)
+  add_subdirectory(examples)  # needs the config loaders; after enable_testing() (its test)
+endif()
