@@ -36,6 +36,9 @@ endif()
 # mixedSevenDescription()) when the PCH's headers come first: the four tests that call it
 # (test_chain, test_collision_hull, test_alloc_core, test_alloc_collision) compile clean in
 # their own include order, so they keep it rather than every test losing those warnings.
+# Likewise test_alloc_session_replay in the alloc preset (-O2 -g: a false -Warray-bounds in
+# std::string at session_replay_alloc_test.cpp:35 with the PCH, none without). The asan
+# preset sets RAMO_TEST_PCH=OFF: its build with the PCH has not been checked yet.
 function(ramo_add_test name)
   cmake_parse_arguments(T "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
