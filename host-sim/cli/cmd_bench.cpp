@@ -41,7 +41,7 @@
 #include "ramo/config/file_check.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/firmware/rt_setup.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/simulator.hpp"
 
 #if defined(__has_include)

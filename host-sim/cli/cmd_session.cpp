@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "ramo/config/file_check.hpp"
-#include "ramo/firmware/session.hpp"
+#include "ramo/plant/session_replay.hpp"
 
 namespace ramo::cli {
 namespace {
