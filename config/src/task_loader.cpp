@@ -180,7 +180,10 @@ TaskDescription loadTaskDescription(const std::string& path) {
                              {"k3", &g.k3},         {"w3", &g.w3},         {"k4", &g.k4},         {"w4", &g.w4},
                              {"k5", &g.k5},         {"w5", &g.w5},         {"k6", &g.k6},         {"w6", &g.w6},
                              {"k_tool", &g.k_tool}, {"w_tool", &g.w_tool}, {"k_traj", &g.k_traj}, {"w_traj", &g.w_traj},
-                             {"k_skin", &g.k_skin}, {"w_skin", &g.w_skin}, {"regularisation", &g.regularisation}};
+                             {"k_skin", &g.k_skin}, {"w_skin", &g.w_skin}, {"regularisation", &g.regularisation},
+                             {"k_prior", &g.k_prior}, {"w_prior", &g.w_prior}, {"latent_bound", &g.latent_bound},
+                             {"k_safe", &g.k_safe},  {"w_safe", &g.w_safe},  {"safe_fraction", &g.safe_fraction},
+                             {"damping_max", &g.damping_max}, {"damping_zone", &g.damping_zone}};
     std::vector<std::string> keys;
     for (const Entry& e : entries) keys.emplace_back(e.key);
     P.allowKeys(n, keys, "gains");
@@ -188,8 +191,17 @@ TaskDescription loadTaskDescription(const std::string& path) {
       if (!n[e.key].IsDefined()) continue;
       // k5 is the only gain the paper sets to 0 (eq. 13 has no feedback term).
       const std::string key = e.key, what = "gains." + key;
-      *e.value = key == "k5" ? P.nonNegative(n[e.key], what) : P.positive(n[e.key], what);
-      if (key == "regularisation") {
+      const bool may_be_zero = key == "k5" || key == "w_prior" || key == "damping_max" || key == "safe_fraction";
+      *e.value = may_be_zero ? P.nonNegative(n[e.key], what) : P.positive(n[e.key], what);
+      if (key == "latent_bound") {
+        *e.value = P.within(n[e.key], what, 0.5, 10.0, "PPCA prior standard deviations: below 0.5 the path can hardly adapt, "
+                                                      "beyond 10 it leaves the demonstrated space");
+      } else if (key == "safe_fraction") {
+        *e.value = P.within(n[e.key], what, 0.0, 0.95, "d_safe = safe_fraction * d_th lies below the threshold");
+      } else if (key == "damping_max" || key == "damping_zone") {
+        *e.value = P.within(n[e.key], what, key == "damping_max" ? 0.0 : 1e-6, 0.5,
+                            "a singular value of the task Jacobian (m/rad for the linear rows)");
+      } else if (key == "regularisation") {
         *e.value = P.within(n[e.key], what, 1e-12, 1.0, "a regularisation keeps H positive definite; above 1 it outweighs the task");
       } else if (key[0] == 'k') {
         // A feedback gain k (1/s) above the cycle rate overshoots in one cycle (k dt > 1).

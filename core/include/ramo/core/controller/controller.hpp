@@ -120,8 +120,11 @@ struct ControllerConfig {
   double object_rate_filter = 0.5;
   double object_pose_gap = 0.1;        ///< s
   /// An extra trajectory-hull instance at s = 1 (the goal region; its rows move chi_traj and
-  /// chi_am, i.e. the goal on the manifold, away from obstacles there).
-  bool goal_instance = true;
+  /// chi_am, i.e. the goal on the manifold, away from obstacles there). Off by default: with
+  /// an obstacle in front of the grasp point and the manifold bound reached (use case D) the
+  /// row (k_traj = 8 on a 4.7 cm overlap) kept dragging chi_lm and held the approach at
+  /// s = 0.15 instead of at the obstacle (measured; docs/controller.md).
+  bool goal_instance = false;
   collision::SphereHull<D::kToolHullSpheres> tool_hull;   ///< on the tool (task) frame
   collision::SphereHull<D::kTrajHullSpheres> traj_hull;   ///< on the frames of the H instances
   std::array<double, static_cast<std::size_t>(D::kBumps)> instance_s{};  ///< s of the H instances
