@@ -4,7 +4,7 @@ name: B_suction_bin
 recorded_by: ramo sim
 task: ../../../../config/tasks/suction_sphere.yaml
 bus: ../../../../config/buses/ur10e_3bus.yaml
-cycles: 7553
+cycles: 7552
 period: 0.001
 perception_max_age: 0.25
 hold_timeout: 2

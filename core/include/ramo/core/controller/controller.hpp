@@ -338,7 +338,7 @@ class Controller {
   void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
   double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
   void addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& out);
-  void updateStallMonitor(double t, double v_s, Outputs& out);
+  void updateStallMonitor(double v_s, Outputs& out);
   void trackObject(const Inputs& in);
   /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.
   [[nodiscard]] Vec3 frameVelocity(const Vec3& p, const Pose& object) const {
@@ -371,12 +371,17 @@ class Controller {
   traj::OrientationProfile orientation_;
   // The object's motion from perception (eq. 12's -de/dt for constraints 3, 6 and the
   // trajectory hull): a filtered difference of the perceived poses.
+  // Times inside the controller are counted in steps since start() (steps_ * dt), never
+  // taken as differences of Inputs::t: a replayed session numbers its cycles from its own
+  // start, and t1 - t0 of the same interval then differs in its last bits.
+  std::int64_t steps_ = 0;
   Pose last_object_;
-  double last_object_t_ = 0.0;
+  std::int64_t last_object_step_ = 0;
   bool have_object_ = false;
   Vec3 object_v_ = Vec3::Zero(), object_w_ = Vec3::Zero();  ///< m/s, rad/s (world)
   // Stall monitor (checkpoints every stall_timeout).
-  double stall_check_t_ = 0.0, stall_check_s_ = 0.0, stall_check_goal_ = 0.0;
+  std::int64_t stall_check_step_ = 0;
+  double stall_check_s_ = 0.0, stall_check_goal_ = 0.0;
   double expected_progress_ = 0.0;  ///< integral of v_s dt since the checkpoint
   bool stalled_ = false;
   /// Per tool-hull sphere: the nearest cloud point of the last frame and the filtered

@@ -172,14 +172,15 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   chi_dot_.setZero();
   qd_cmd_ = in.qd;
   v_s_ = 0.0;
-  stall_check_t_ = in.t;
+  steps_ = 0;
+  stall_check_step_ = 0;
   stall_check_s_ = 0.0;
   stall_check_goal_ = (tool0.p - goal_.p).norm();
   expected_progress_ = 0.0;
   stalled_ = false;
   for (SphereTrack& tr : tracks_) tr = SphereTrack{};
   last_object_ = in.object;
-  last_object_t_ = in.t;
+  last_object_step_ = 0;
   have_object_ = true;
   object_v_.setZero();
   object_w_.setZero();
@@ -254,8 +255,10 @@ double Controller<D>::trackSphere(int sphere, const Inputs& in, const collision:
     tr = SphereTrack{};
     return 0.0;
   }
+  // A new frame, or the first one this sphere sees (stamps are compared, never tested
+  // against 0: a replayed session stamps relative to its start, its first frame at 0).
   const std::uint64_t stamp = in.cloud->stamp();
-  if (stamp != tr.stamp) {
+  if (!tr.valid || stamp != tr.stamp) {
     const double gap = static_cast<double>(stamp - tr.stamp) * 1e-9;
     if (tr.valid && stamp > tr.stamp && gap < 0.25) {
       const double before = (ws.centre - tr.point).norm() - ws.radius;
@@ -302,14 +305,14 @@ void Controller<D>::addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& 
 template <class D>
 void Controller<D>::trackObject(const Inputs& in) {
   const bool moved = !have_object_ || in.object.p != last_object_.p || in.object.R != last_object_.R;
+  const double gap = static_cast<double>(steps_ - last_object_step_) * config_.dt;
   if (!moved) {
-    if (in.t - last_object_t_ > config_.object_pose_gap) {
+    if (gap > config_.object_pose_gap) {
       object_v_.setZero();
       object_w_.setZero();
     }
     return;
   }
-  const double gap = in.t - last_object_t_;
   if (have_object_ && gap > 0.0 && gap <= config_.object_pose_gap) {
     const double a = config_.object_rate_filter;
     object_v_ += a * ((in.object.p - last_object_.p) / gap - object_v_);
@@ -319,22 +322,22 @@ void Controller<D>::trackObject(const Inputs& in) {
     object_w_.setZero();
   }
   last_object_ = in.object;
-  last_object_t_ = in.t;
+  last_object_step_ = steps_;
   have_object_ = true;
 }
 
 template <class D>
-void Controller<D>::updateStallMonitor(double t, double v_s, Outputs& out) {
+void Controller<D>::updateStallMonitor(double v_s, Outputs& out) {
   expected_progress_ += v_s * config_.dt;
   if (out.goal_reached) {
     stalled_ = false;
-  } else if (t - stall_check_t_ >= config_.stall_timeout) {
+  } else if (static_cast<double>(steps_ - stall_check_step_) * config_.dt >= config_.stall_timeout) {
     const double s = chi_[kIdxS];
     const double f = config_.stall_fraction;
     const bool progressed = s - stall_check_s_ > f * expected_progress_ && expected_progress_ > 1e-9;
     const bool closer = stall_check_goal_ - out.goal_position_error > f * stall_check_goal_;
     stalled_ = !progressed && !closer;
-    stall_check_t_ = t;
+    stall_check_step_ = steps_;
     stall_check_s_ = s;
     stall_check_goal_ = out.goal_position_error;
     expected_progress_ = 0.0;
@@ -422,6 +425,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     fallbackCommand(in, out);
     return;
   }
+  ++steps_;
   if (!inputsFinite(in)) {
     out.faults.set(Fault::kNonFiniteInput);
     fallbackCommand(in, out);
@@ -663,7 +667,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     out.faults.set(Fault::kBadTask);
     fallbackCommand(in, out);
     fillOutputs(in, out);
-    updateStallMonitor(in.t, 0.0, out);
+    updateStallMonitor(0.0, out);
     if (clock != nullptr) out.timing.total = clock() - t0;
     return;
   }
@@ -681,7 +685,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     }
     fallbackCommand(in, out);
     fillOutputs(in, out);
-    updateStallMonitor(in.t, 0.0, out);
+    updateStallMonitor(0.0, out);
     if (clock != nullptr) out.timing.total = clock() - t0;
     return;
   }
@@ -697,7 +701,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.chi = chi_;
   out.chi_dot = chi_dot_;
   fillOutputs(in, out);
-  updateStallMonitor(in.t, v_s, out);
+  updateStallMonitor(v_s, out);
   if (clock != nullptr) out.timing.total = clock() - t0;
 }
 
