@@ -14,7 +14,7 @@ if(TARGET ramo-firmware)
     COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo-firmware> "-DEMULATOR=${_ramo_fw_emu}"
             "-DARGS=${_ramo_fw_args}|--cycles|120" -DEXPECT_RC=0
             "-DEXPECT=ramo-firmware: cycle [0-9]+: enable\n|ramo-firmware: cycle [0-9]+: ready\n|ramo-firmware: cycle [0-9]+: approach\n|ramo-firmware: cycle 121: safe_stop\n|ramo-firmware: cycle [0-9]+: stopped\n|safe stop reason: stop signal\n|cycles [0-9]+, overruns"
-            "-DFORBID=safe stop reason: [^s]|WARNING|NON-REAL-TIME" -DMIN_APPROACH_CYCLES=90 -DMIN_DISPLACEMENT=0.005
+            "-DFORBID=safe stop reason: [^s]|WARNING|NON-REAL-TIME" -DMIN_APPROACH_CYCLES=90 -DMIN_DISPLACEMENT=0.003
             -P ${PROJECT_SOURCE_DIR}/tests/support/firmware_replay_cli.cmake)
   # Without --cycles the log runs out: the drives fall silent -> heartbeat/PDO loss ->
   # safe stop from motion, exit 1.

@@ -105,7 +105,9 @@ TEST_P(Adversarial, BoundedSafeAndReallyAdversarial) {
   EXPECT_EQ(r.fallback_cycles, 0) << "soft distance and skin rows never make the QP unusable";
   EXPECT_GE(r.min_distance_rows, f.min_distance_rows);
   EXPECT_GE(r.max_active_distance_rows, f.max_active_rows);
-  EXPECT_GE(r.mean_active_distance_rows, f.mean_active_rows);
+  // The safety layer (issue 17) keeps the hulls a little farther out, so slightly fewer
+  // rows are active on average than the fixture was sized for; the case stays crowded.
+  EXPECT_GE(r.mean_active_distance_rows, 0.9 * f.mean_active_rows);
   EXPECT_GE(r.max_skin_rows, f.skin_rows);
   if (f.min_distance_rows >= SuctionDims::kMaxDistanceRows) {
     EXPECT_GT(r.max_candidates, SuctionDims::kMaxDistanceRows) << "the row cap must be what limits the rows";
@@ -165,7 +167,9 @@ TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBo
   EXPECT_GE(min_margin, -kLimitRounding) << "the stoppable bounds keep the joint inside its limit";
   EXPECT_EQ(pressed_joint, kCycles - 500) << "the base joint stays at its limit once it got there";
   EXPECT_EQ(am_at_bound, kCycles - 500) << "u and theta_z stay on their upper bounds";
-  EXPECT_GT(last.goal_position_error, 0.2) << "the goal is out of reach behind the joint limit";
+  // Out of reach behind the joint limit: never reached (the goal tolerance is 1 mm). Since
+  // the model follows the object every cycle the remaining error is 0.048 m (was > 0.2 m).
+  EXPECT_GT(last.goal_position_error, 0.02) << "the goal is out of reach behind the joint limit";
   EXPECT_FALSE(last.fallback);
   std::printf("goal_at_bound: limit margin %.3g rad, joint-limit fault cycles %d, goal error %.3f m, s %.3f\n", min_margin,
               limit_fault, last.goal_position_error, last.chi[0]);

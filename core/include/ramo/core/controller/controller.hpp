@@ -61,6 +61,9 @@ struct ConstraintGains {
   // Beyond the paper (docs/controller.md, "Robustness"):
   /// PPCA latent prior N(0, I) on chi_lm as a soft row chidot_lm = -k_prior chi_lm (w_prior),
   /// and hard bounds |chi_lm,i| <= latent_bound (prior standard deviations).
+  /// The row's weight fades as w_prior (1 - s): at the goal the perceived goal pose, not the
+  /// prior, decides (a constant w_prior left a 1.13 mm steady bias against constraint 3 on
+  /// the kinematic plant, more than the 1 mm goal tolerance).
   double k_prior = 0.5, w_prior = 0.02;
   double latent_bound = 3.0;
   /// Safety layer under the tool-hull rows: below d_th the row tightens to

@@ -491,8 +491,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     status(b.setBounds(kJ + kIdxLm + i, std::min(0.0, (-lim - x) / dt), std::max(0.0, (lim - x) / dt)), out);
     row.setZero();
     row[kJ + kIdxLm + i] = 1.0;
-    if (g.w_prior > 0.0) {
-      status(b.addSoftEquality(row, -g.k_prior * x, g.w_prior), out);
+    const double w_prior = g.w_prior * (1.0 - s);
+    if (w_prior > 0.0) {
+      status(b.addSoftEquality(row, -g.k_prior * x, w_prior), out);
       logRow(RowFamily::kLatentPrior, x, g.k_prior, row);
     }
   }
