@@ -2,6 +2,9 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include "commands.hpp"
@@ -13,12 +16,35 @@ namespace {
 struct CampaignCliOptions {
   std::string file, out;
   int runs = 0, jobs = 0;
+  std::vector<std::string> thresholds;  ///< NAME=FRACTION, overriding the file's pass: entries
   long long seed = -1;
   bool quiet = false;
 };
 
 int runCampaignCommand(const CampaignCliOptions& o) {
-  const sim::Campaign c = sim::loadCampaign(o.file);  // ConfigError -> exit 2 (main)
+  sim::Campaign c = sim::loadCampaign(o.file);  // ConfigError -> exit 2 (main)
+  for (const std::string& t : o.thresholds) {
+    const auto eq = t.find('=');
+    double v = -1.0;
+    if (eq != std::string::npos) {
+      try {
+        v = std::stod(t.substr(eq + 1));
+      } catch (const std::exception&) {
+        v = -1.0;
+      }
+    }
+    const std::string name = eq == std::string::npos ? t : t.substr(0, eq);
+    std::optional<double>* slot = name == "expected_met"   ? &c.thresholds.expected_met
+                                  : name == "contact_free" ? &c.thresholds.contact_free
+                                  : name == "goal_reached" ? &c.thresholds.goal_reached
+                                                           : nullptr;
+    if (slot == nullptr || !(v >= 0.0 && v <= 1.0)) {
+      std::cerr << "ramo campaign: --threshold '" << t
+                << "': expected expected_met|contact_free|goal_reached=FRACTION with the fraction in [0, 1]\n";
+      return kExitBadInput;
+    }
+    *slot = v;
+  }
   sim::CampaignOptions co;
   co.out_dir = o.out.empty() ? "out/campaign_" + c.name : o.out;
   co.runs = o.runs;
@@ -57,6 +83,9 @@ void addCampaignCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--runs", opts->runs, "number of runs (default: the file's)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", opts->seed, "campaign seed (default: the file's)")->check(CLI::Range(0LL, 2147483647LL));
   cmd->add_option("--jobs,-j", opts->jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threshold", opts->thresholds,
+                  "NAME=FRACTION (expected_met, contact_free, goal_reached): overrides the file's pass: entry; repeatable. "
+                  "A short smoke run cannot resolve the file's 200-run thresholds (one run in 20 is 5 %)");
   cmd->add_flag("--quiet", opts->quiet, "no progress bar and no summary");
   cmd->callback([&run, opts] { run = [opts] { return runCampaignCommand(*opts); }; });
 }

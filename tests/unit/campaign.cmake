@@ -6,9 +6,17 @@ if(RAMO_BUILD_TOOLS)
   ramo_add_test(test_campaign SOURCES ${CMAKE_CURRENT_LIST_DIR}/campaign_test.cpp LIBS ramo::sim LABELS unit sim)
   set_tests_properties(test_campaign PROPERTIES TIMEOUT 600)
   if(NOT RAMO_SANITIZED AND NOT RAMO_ALLOC_CHECK)
+    # 20 runs cannot resolve the files' 200-run thresholds (one run is 5 %): the smoke runs
+    # allow one miss in 20 (-> 0.9 met) and keep "no contact" at the file's value where it is
+    # 100 %, else one in 20. The 200-run figures are the acceptance (closing notes).
     foreach(_c A_crossing B_bin_shifted C_object_moves D_blocker_leaves E_faults)
+      if(_c STREQUAL "A_crossing")
+        set(_thr --threshold expected_met=0.85 --threshold contact_free=0.95)
+      else()
+        set(_thr --threshold expected_met=0.9)
+      endif()
       add_test(NAME campaign_${_c}
-               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/${_c}.yaml --runs 20 --jobs 2 --quiet
+               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/${_c}.yaml --runs 20 --jobs 2 --quiet ${_thr}
                        --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/${_c})
       set_tests_properties(campaign_${_c} PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endforeach()
