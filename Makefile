@@ -4,6 +4,8 @@
 #               allocation-check, ASan+UBSan and the aarch64 cross build under qemu)
 JOBS ?= $(shell nproc)
 CTEST_JOBS ?= $(JOBS)
+# Each stage prints its wall-clock start and end, so a CI log shows where the time goes.
+STAMP = @echo "== make $@ $(1) $$(date -u +%H:%M:%S)"
 
 .PHONY: sim test deps build test-release test-alloc test-asan test-aarch64 bench clean
 
@@ -11,6 +13,7 @@ deps:
 	scripts/install-deps.sh --cross
 
 build: deps
+	$(call STAMP,start)
 	cmake --preset release
 	cmake --build --preset release -j $(JOBS)
 
@@ -21,22 +24,30 @@ test: deps test-release test-alloc test-asan test-aarch64
 	@echo "make test: all suites passed"
 
 test-release: build
+	$(call STAMP,start)
 	ctest --preset release -j $(CTEST_JOBS)
+	$(call STAMP,end)
 
 test-alloc: deps
+	$(call STAMP,start)
 	cmake --preset alloc
 	cmake --build --preset alloc -j $(JOBS)
 	ctest --preset alloc -j $(CTEST_JOBS)
+	$(call STAMP,end)
 
 test-asan: deps
+	$(call STAMP,start)
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(CTEST_JOBS)
+	$(call STAMP,end)
 
 test-aarch64: deps
+	$(call STAMP,start)
 	cmake --preset aarch64
 	cmake --build --preset aarch64 -j $(JOBS)
 	ctest --preset aarch64 -j $(CTEST_JOBS)
+	$(call STAMP,end)
 
 # The benchmarks are not in `all` (no test runs them): built here only.
 bench: build

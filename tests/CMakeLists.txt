@@ -38,7 +38,7 @@ endif()
 # their own include order, so they keep it rather than every test losing those warnings.
 # Likewise test_alloc_session_replay in the alloc preset (-O2 -g: a false -Warray-bounds in
 # std::string at session_replay_alloc_test.cpp:35 with the PCH, none without). The asan
-# preset sets RAMO_TEST_PCH=OFF: its build with the PCH has not been checked yet.
+# preset uses the PCH too (same flags for the PCH and the tests, so -Winvalid-pch holds).
 function(ramo_add_test name)
   cmake_parse_arguments(T "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})

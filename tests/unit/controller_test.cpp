@@ -357,7 +357,7 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
   chi.segment<3>(SuctionController::kIdxAm) << 0.1, -0.15, 0.3;
 
   const int families_wanted = 7;  // 2, 3, 4, 6 (x2), 7 (x2); 1 has no nonlinear row on a sphere
-  std::array<bool, 10> seen{};
+  std::array<bool, kRowFamilyCount> seen{};
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::Matrix<double, SuctionController::kV, 1> dir;
     for (int i = 0; i < SuctionController::kV; ++i) dir[i] = n01(rng);
@@ -391,6 +391,7 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
                         (2 * h);
       const double an = row.coeffs.dot(dir.transpose());
       EXPECT_NEAR(fd, an, 1e-5 * (1.0 + std::abs(an))) << "row " << r << " family " << static_cast<int>(row.family);
+      ASSERT_LT(static_cast<std::size_t>(row.family), seen.size());
       seen[static_cast<std::size_t>(row.family)] = true;
     }
   }

@@ -226,6 +226,8 @@ enum class RowFamily : std::uint8_t {
   kLatentPrior,        ///< ours: chi_lm towards the PPCA prior mean 0
   kDamping,            ///< ours: singularity damping of qdot (value: lambda^2)
 };
+/// Number of RowFamily values (keep equal to the last one + 1): sizes tables indexed by family.
+inline constexpr std::size_t kRowFamilyCount = static_cast<std::size_t>(RowFamily::kDamping) + 1;
 
 /// One row as it entered the QP: the task expression's value e, its gain k, and its
 /// Jacobian over [qdot, chidot], so that de/dt = coeffs [qdot; chidot] (tests check this
