@@ -50,6 +50,7 @@ void usage(std::FILE* out) {
                "  --watchdog-ms X         wake-up later than X ms -> safe stop (default 5, 0 = off)\n"
                "  --perception-max-age S  perception older than S s -> hold (default 0 = static perception)\n"
                "  --hold-timeout S        stale perception longer than S s -> safe stop (default 2)\n"
+               "  --blocked-timeout S     held as blocked (no progress) longer than S s -> safe stop (default 0 = hold)\n"
                "  --cycles N              stop (safe stop) after N cycles\n"
                "  --udp-port P            receive object poses and clouds on 127.0.0.1:P (docs/firmware.md)\n"
                "  --record DIR            record the session (every bus frame, every perception update) into DIR\n"
@@ -76,6 +77,7 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--watchdog-ms") a.fw.watchdog_s = std::stod(value()) * 1e-3;
     else if (k == "--perception-max-age") a.fw.perception_max_age_s = std::stod(value());
     else if (k == "--hold-timeout") a.fw.hold_timeout_s = std::stod(value());
+    else if (k == "--blocked-timeout") a.fw.blocked_timeout_s = std::stod(value());
     else if (k == "--cycles") a.max_cycles = std::stoull(value());
     else if (k == "--udp-port") a.udp_port = std::stoi(value());
     else if (k == "--record") a.record = value();

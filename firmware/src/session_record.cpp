@@ -86,7 +86,7 @@ SessionManifest loadSessionManifest(const std::string& dir) {
   if (!root.IsMap()) r.fail(root, "expected a map of session keys");
   r.allowKeys(root,
               {"format", "name", "recorded_by", "task", "bus", "cycles", "period", "perception_max_age", "hold_timeout",
-               "watchdog", "bus_log", "perception", "golden", "stop_cycle"},
+               "watchdog", "blocked_timeout", "bus_log", "perception", "golden", "stop_cycle"},
               "session");
   SessionManifest m;
   m.dir = dir;
@@ -127,6 +127,7 @@ SessionManifest loadSessionManifest(const std::string& dir) {
   if (root["perception_max_age"]) m.perception_max_age_s = r.nonNegative(root["perception_max_age"], "perception_max_age");
   if (root["hold_timeout"]) m.hold_timeout_s = r.nonNegative(root["hold_timeout"], "hold_timeout");
   if (root["watchdog"]) m.watchdog_s = r.nonNegative(root["watchdog"], "watchdog");
+  if (root["blocked_timeout"]) m.blocked_timeout_s = r.nonNegative(root["blocked_timeout"], "blocked_timeout");
   if (root["stop_cycle"]) {
     const int sc = r.integer(root["stop_cycle"], "stop_cycle");
     if (sc < 0 || static_cast<std::uint64_t>(sc) >= m.cycles) r.fail(root["stop_cycle"], "stop_cycle: expected 0 .. cycles - 1");
@@ -154,8 +155,9 @@ void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
       << "period: " << g(m.period_s) << "\n"
       << "perception_max_age: " << g(m.perception_max_age_s) << "\n"
       << "hold_timeout: " << g(m.hold_timeout_s) << "\n"
-      << "watchdog: " << g(m.watchdog_s) << "\n"
-      << "bus_log: " << m.bus_log << "\n"
+      << "watchdog: " << g(m.watchdog_s) << "\n";
+  if (m.blocked_timeout_s > 0.0) out << "blocked_timeout: " << g(m.blocked_timeout_s) << "\n";
+  out << "bus_log: " << m.bus_log << "\n"
       << "perception: " << m.perception << "\n";
   if (!m.golden.empty()) out << "golden: " << m.golden << "\n";
   if (m.stop_cycle) out << "stop_cycle: " << *m.stop_cycle << "\n";
@@ -383,6 +385,7 @@ std::uint64_t SessionRecorder::finish(const std::string& name, const std::string
   m.perception_max_age_s = options.perception_max_age_s;
   m.hold_timeout_s = options.hold_timeout_s;
   m.watchdog_s = options.watchdog_s;
+  m.blocked_timeout_s = options.blocked_timeout_s;
   if (stop_cycle_ && *stop_cycle_ < m.cycles) m.stop_cycle = stop_cycle_;
   writeSessionManifest(dir_, m);
   return m.cycles;

@@ -385,7 +385,9 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
     ASSERT_EQ(minus->count, log0.count);
     for (int r = 0; r < log0.count; ++r) {
       const auto& row = log0.rows[static_cast<std::size_t>(r)];
-      if (row.family == RowFamily::kProgress || row.family == RowFamily::kSkin) continue;
+      // Rows whose value is not a task expression e: the desired sdot, the sensed distance
+      // and the damping's lambda^2.
+      if (row.family == RowFamily::kProgress || row.family == RowFamily::kSkin || row.family == RowFamily::kDamping) continue;
       ASSERT_EQ(plus->rows[static_cast<std::size_t>(r)].family, row.family);
       const double fd = (plus->rows[static_cast<std::size_t>(r)].value - minus->rows[static_cast<std::size_t>(r)].value) /
                         (2 * h);

@@ -17,3 +17,10 @@ if(RAMO_BUILD_TOOLS)
            -DEXPECT_RC=1 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
   set_tests_properties(cli_sim_unmet PROPERTIES LABELS "unit;sim" PASS_REGULAR_EXPRESSION "expectation not met: outcome")
 endif()
+if(RAMO_BUILD_TOOLS AND NOT RAMO_SANITIZED)
+  # A blocker that never leaves: held as blocked, then (blocked_timeout) the firmware's safe
+  # stop with "approach blocked" (FirmwareOptions::blocked_timeout_s, docs/firmware.md).
+  add_test(NAME cli_sim_blocked_timeout COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_blocked_timeout.yaml
+           --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/blocked_timeout --quiet)
+  set_tests_properties(cli_sim_blocked_timeout PROPERTIES LABELS "unit;sim")
+endif()

@@ -282,6 +282,7 @@ SessionReplay<D>::SessionReplay(const SessionManifest& manifest, const SessionRe
   fo.perception_max_age_s = manifest_.perception_max_age_s;
   fo.hold_timeout_s = manifest_.hold_timeout_s;
   fo.watchdog_s = manifest_.watchdog_s;
+  fo.blocked_timeout_s = manifest_.blocked_timeout_s;
   app_ = std::make_unique<App>(std::move(task), bus_, buses, fo);
   max_cycles_ = options.max_cycles == 0 ? manifest_.cycles : std::min(options.max_cycles, manifest_.cycles);
   if (capture_on_) stream_.reserve(static_cast<std::size_t>(max_cycles_) * 200);

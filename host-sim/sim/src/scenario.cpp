@@ -142,7 +142,7 @@ class Loader {
     Scenario s;
     s.file = r_.file();
     r_.allowKeys(root, {"name", "description", "task", "bus", "robot", "deployment", "duration", "initial", "plant",
-                        "perception_max_age", "object", "scene", "obstacles", "hand", "sensors", "faults", "expected"},
+                        "perception_max_age", "blocked_timeout", "object", "scene", "obstacles", "hand", "sensors", "faults", "expected"},
                  "scenario");
     s.name = root["name"] ? r_.text(root["name"], "name") : std::filesystem::path(r_.file()).stem().string();
     if (root["description"]) s.description = r_.text(root["description"], "description");
@@ -163,6 +163,10 @@ class Loader {
     s.duration_s = r_.positive(r_.required(root, "duration", "scenario"), "duration");
     if (s.duration_s > 600.0) r_.fail(root["duration"], "duration: at most 600 s");
     if (root["perception_max_age"]) s.perception_max_age_s = r_.nonNegative(root["perception_max_age"], "perception_max_age");
+    if (root["blocked_timeout"]) {
+      s.blocked_timeout_s = r_.nonNegative(root["blocked_timeout"], "blocked_timeout");
+      if (s.blocked_timeout_s > 600.0) r_.fail(root["blocked_timeout"], "blocked_timeout: at most 600 s (0: hold as long as it takes)");
+    }
     initial(r_.required(root, "initial", "scenario"), s);
     if (root["plant"]) {
       const YAML::Node p = root["plant"];

@@ -333,6 +333,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   }
   firmware::FirmwareOptions fo;
   fo.perception_max_age_s = sc.perception_max_age_s;
+  fo.blocked_timeout_s = sc.blocked_timeout_s;
   fo.watchdog_s = 0.0;  // simulated clock: no wake-up lateness
   const std::string dof_names_first = task->description.manifold.dof_names.empty() ? "" : task->description.manifold.dof_names[0];
   std::vector<std::string> tool_dof_names;
@@ -745,6 +746,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     m.perception_max_age_s = fo.perception_max_age_s;
     m.hold_timeout_s = fo.hold_timeout_s;
     m.watchdog_s = fo.watchdog_s;
+    m.blocked_timeout_s = fo.blocked_timeout_s;
     m.golden = "golden.txt.gz";
     firmware::writeSessionManifest(opt.out_dir, m);
   }

@@ -59,6 +59,7 @@ struct SessionManifest {
   double perception_max_age_s = 0.0;  ///< FirmwareOptions of the recording run
   double hold_timeout_s = 2.0;
   double watchdog_s = 0.0;
+  double blocked_timeout_s = 0.0;  ///< written only when > 0 (older sessions: 0)
   std::string bus_log = "bus.log.gz";
   std::string perception = "perception.bin.gz";
   std::string golden;  ///< "" when the session has no golden stream

@@ -122,6 +122,7 @@ struct Scenario {
   int initial_line = 0;
   double drive_lag_s = 0.003;  ///< first-order following lag of the drives (0: none)
   double perception_max_age_s = 0.25;
+  double blocked_timeout_s = 0.0;  ///< firmware option: blocked longer than this -> safe stop (0: hold)
   // scene
   std::optional<Pose> object_pose;  ///< default: the task's object pose
   Vec3 object_offset = Vec3::Zero();  ///< added to the object's start position (campaigns), m
