@@ -54,7 +54,10 @@ hulls:
     - {centre: [0.0, 0.0, -0.12], radius: 0.05}
     - {centre: [0.0, 0.0, -0.21], radius: 0.05}
 distances:
-  threshold: 0.02                  # d_th of eq. (21)-(22), m
+  threshold: 0.03                  # d_th of eq. (21)-(22), m. 3 cm, not 2: the cloud (3000-6000 points/m^2,
+                                   # 13-18 mm apart) has no sample on a box's edge, so the nearest sample lies up
+                                   # to ~1 cm behind the surface; with 2 cm the safety layer's d_safe = d_th/2 = 1 cm
+                                   # was that error and boxes touched the tool (A: 3, D: 2 of 200; docs/controller.md)
   influence: 0.10                  # farther distances give no row, m
 profile:
   v_max: 0.15                      # 1/s: about 7 s for the whole approach

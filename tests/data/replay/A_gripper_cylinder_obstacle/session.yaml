@@ -4,7 +4,7 @@ name: A_gripper_cylinder_obstacle
 recorded_by: ramo sim
 task: ../../../../config/tasks/gripper_cylinder.yaml
 bus: ../../../../config/buses/ur10e_3bus.yaml
-cycles: 10903
+cycles: 11059
 period: 0.001
 perception_max_age: 0.25
 hold_timeout: 2
