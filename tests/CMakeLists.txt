@@ -62,6 +62,9 @@ function(ramo_add_test name)
   endif()
 endfunction()
 
+# The cross build's emulator for the cmake -P drivers (expect_exit_code.cmake,
+# firmware_replay_cli.cmake), '|'-separated: a ';' list does not survive add_test.
+string(REPLACE ";" "|" RAMO_TEST_EMULATOR "${CMAKE_CROSSCOMPILING_EMULATOR}")
 add_subdirectory(alloc)
 add_subdirectory(unit)
 add_subdirectory(property)

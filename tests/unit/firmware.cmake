@@ -17,9 +17,8 @@ if(TARGET ramo_firmware)
   # before it is opened. (Before, both ran 50 cycles of "drive start-up".) In the cross
   # build through qemu (without it the shell ran the aarch64 binary as a script, exit 2 with
   # "Syntax error", which only the expected message told apart).
-  string(REPLACE ";" "|" _ramo_fw_emu "${CMAKE_CROSSCOMPILING_EMULATOR}")
   add_test(NAME cli_firmware_replay_empty
-    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo-firmware> "-DEMULATOR=${_ramo_fw_emu}"
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo-firmware> "-DEMULATOR=${RAMO_TEST_EMULATOR}"
             "-DARGS=--task;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--bus;${PROJECT_SOURCE_DIR}/config/buses/ur10e_3bus.yaml;--replay;/dev/null;--cycles;50"
             -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
   set_tests_properties(cli_firmware_replay_empty PROPERTIES LABELS unit
