@@ -2,6 +2,8 @@
 //   ramo-firmware --config DIR [--priority N] [--cpu N] ...     SocketCAN interfaces of bus.yaml
 //   ramo-firmware --task T.yaml --bus B.yaml --replay LOG        against a recorded candump log
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -59,6 +61,29 @@ void usage(std::FILE* out) {
                "signals: SIGINT/SIGTERM safe stop and exit, SIGUSR1 print the cycle statistics\n");
 }
 
+/// A number option, parsed strictly (the whole text, finite) and range-checked: a typo or an
+/// implausible value is refused with the option, the text and the range (exit 2), never
+/// taken as "off" (std::stod took "-1" and "nan" as a timeout that never fires).
+double number(const std::string& option, const std::string& text, double lo, double hi, const char* unit) {
+  char range_text[96];
+  std::snprintf(range_text, sizeof range_text, " [%g, %g] %s", lo, hi, unit);
+  const std::string range = range_text;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    throw std::invalid_argument(option + ": expected a number in" + range + ", got '" + text + "'");
+  }
+  if (v < lo || v > hi) throw std::invalid_argument(option + ": " + text + " is outside" + range);
+  return v;
+}
+
+long long integer(const std::string& option, const std::string& text, double lo, double hi, const char* unit) {
+  const double v = number(option, text, lo, hi, unit);
+  if (v != std::floor(v)) throw std::invalid_argument(option + ": expected a whole number, got '" + text + "'");
+  return static_cast<long long>(v);
+}
+
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
@@ -71,17 +96,17 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--bus") a.bus = value();
     else if (k == "--replay") a.replay = value();
     else if (k == "--cloud") a.cloud = value();
-    else if (k == "--priority") a.rt.priority = std::stoi(value());
-    else if (k == "--cpu") a.rt.cpu = std::stoi(value());
+    else if (k == "--priority") a.rt.priority = static_cast<int>(integer(k, value(), 0, 99, "(SCHED_FIFO, 0 = none)"));
+    else if (k == "--cpu") a.rt.cpu = static_cast<int>(integer(k, value(), 0, 1023, "(CPU index)"));
     else if (k == "--no-mlock") a.rt.lock_memory = false;
-    else if (k == "--watchdog-ms") a.fw.watchdog_s = std::stod(value()) * 1e-3;
-    else if (k == "--perception-max-age") a.fw.perception_max_age_s = std::stod(value());
-    else if (k == "--hold-timeout") a.fw.hold_timeout_s = std::stod(value());
-    else if (k == "--blocked-timeout") a.fw.blocked_timeout_s = std::stod(value());
-    else if (k == "--cycles") a.max_cycles = std::stoull(value());
-    else if (k == "--udp-port") a.udp_port = std::stoi(value());
+    else if (k == "--watchdog-ms") a.fw.watchdog_s = number(k, value(), 0.0, 1000.0, "ms (0 = off)") * 1e-3;
+    else if (k == "--perception-max-age") a.fw.perception_max_age_s = number(k, value(), 0.0, 60.0, "s (0 = static perception)");
+    else if (k == "--hold-timeout") a.fw.hold_timeout_s = number(k, value(), 0.0, 600.0, "s");
+    else if (k == "--blocked-timeout") a.fw.blocked_timeout_s = number(k, value(), 0.0, 600.0, "s (0 = hold)");
+    else if (k == "--cycles") a.max_cycles = static_cast<std::uint64_t>(integer(k, value(), 1, 1e12, "cycles"));
+    else if (k == "--udp-port") a.udp_port = static_cast<int>(integer(k, value(), 1, 65535, "(UDP port)"));
     else if (k == "--record") a.record = value();
-    else if (k == "--record-mb") a.record_mb = std::stoull(value());
+    else if (k == "--record-mb") a.record_mb = static_cast<std::size_t>(integer(k, value(), 1, 65536, "MB"));
     else if (k == "--help" || k == "-h") {
       usage(stdout);
       std::exit(0);
@@ -94,7 +119,6 @@ bool parse(int argc, char** argv, Args& a) {
     if (a.bus.empty()) a.bus = a.config_dir + "/bus.yaml";
   }
   if (a.task.empty() || a.bus.empty()) throw std::invalid_argument("give --config DIR or --task and --bus");
-  if (a.rt.priority < 0 || a.rt.priority > 99) throw std::invalid_argument("--priority must be 0..99");
   return true;
 }
 

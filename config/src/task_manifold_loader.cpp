@@ -155,6 +155,7 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
   // --- object ------------------------------------------------------------------------------
   const YAML::Node object = P.required(root, "object", "the task file");
   P.allowKeys(object, {"pose", "surface", "bounds", "preferred"}, "object");
+  d.object_line = lineOf(object);
   d.object_pose = P.pose(P.required(object, "pose", "object"), "object.pose");
   if (!(d.object_pose.p.norm() <= kMaxObjectDistance)) {
     P.fail(object["pose"]["position"], outOfRange("object.pose.position: distance from the robot base (m)",

@@ -12,6 +12,7 @@
 
 #include "ramo/config/error.hpp"
 #include "ramo/config/yaml_reader.hpp"
+#include <yaml-cpp/yaml.h>
 
 namespace ramo::firmware {
 
@@ -45,19 +46,30 @@ std::string readFileMaybeGzip(const std::string& path) {
 }
 
 void writeGzipFile(const std::string& path, std::string_view data, int level) {
+  // Written beside the target and renamed into place when complete: a failed write (a full
+  // disk) leaves the previous file, never a truncated gzip under its name.
+  const std::string tmp = path + ".tmp";
+  const auto fail = [&](const char* what) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw config::ConfigError(path, 0, what);
+  };
   const std::string mode = "wb" + std::to_string(std::clamp(level, 1, 9));
-  gzFile f = gzopen(path.c_str(), mode.c_str());
-  if (f == nullptr) throw config::ConfigError(path, 0, "cannot create the file");
+  gzFile f = gzopen(tmp.c_str(), mode.c_str());
+  if (f == nullptr) fail("cannot create the file");
   std::size_t off = 0;
   while (off < data.size()) {
     const auto n = static_cast<unsigned>(std::min<std::size_t>(data.size() - off, std::size_t{1} << 24));
     if (gzwrite(f, data.data() + off, n) != static_cast<int>(n)) {
       gzclose(f);
-      throw config::ConfigError(path, 0, "write error");
+      fail("write error");
     }
     off += n;
   }
-  if (gzclose(f) != Z_OK) throw config::ConfigError(path, 0, "write error on close");
+  if (gzclose(f) != Z_OK) fail("write error on close");
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) fail("cannot rename the written file into place");
 }
 
 // ---- the manifest --------------------------------------------------------------------------
@@ -108,15 +120,25 @@ SessionManifest loadSessionManifest(const std::string& dir) {
   };
   file_key("task", true, m.task_file);
   file_key("bus", true, m.bus_file);
-  m.bus_log = root["bus_log"] ? r.text(root["bus_log"], "bus_log") : m.bus_log;
-  m.perception = root["perception"] ? r.text(root["perception"], "perception") : m.perception;
+  // The logs and the golden are files of the session folder itself: a plain file name, never a
+  // path out of it (bus_log: /etc/passwd was taken, and a moved session lost them).
+  const auto own_file = [&](const char* key, std::string& out) {
+    if (!root[key]) return;
+    out = r.text(root[key], key);
+    const fs::path p(out);
+    if (out.empty() || p.has_parent_path() || p.is_absolute() || out == "." || out == "..") {
+      r.fail(root[key], std::string(key) + ": expected a file name inside the session folder, got '" + out + "'");
+    }
+  };
+  own_file("bus_log", m.bus_log);
+  own_file("perception", m.perception);
   for (const auto& [key, name] : {std::pair{"bus_log", &m.bus_log}, std::pair{"perception", &m.perception}}) {
     if (!fs::is_regular_file(resolve(dir, *name))) {
       r.fail(root[key] ? root[key] : root, std::string(key) + ": no such file: " + resolve(dir, *name));
     }
   }
   if (root["golden"]) {
-    m.golden = r.text(root["golden"], "golden");
+    own_file("golden", m.golden);
     // A missing golden file is not an error here: `--update-golden` creates it.
   }
   const YAML::Node cyc = r.required(root, "cycles", "session");
@@ -138,7 +160,8 @@ SessionManifest loadSessionManifest(const std::string& dir) {
 
 void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
   const std::string file = (fs::path(dir) / "session.yaml").string();
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  const std::string tmp = file + ".tmp";  // renamed into place when complete (as writeGzipFile)
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   if (!out) throw config::ConfigError(file, 0, "cannot create the file");
   char num[64];
   const auto g = [&num](double v) {
@@ -147,9 +170,9 @@ void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
   };
   out << "# A recorded ramo session (docs/recording.md). Replay: ramo session replay <this directory>\n"
       << "format: ramo-session " << SessionManifest::kVersion << "\n"
-      << "name: " << m.name << "\n"
-      << "recorded_by: " << m.recorded_by << "\n"
-      << "task: " << relativeTo(dir, m.task_file) << "\n"
+      << "name: " << m.name << "\n";
+  if (!m.recorded_by.empty()) out << "recorded_by: " << m.recorded_by << "\n";
+  out << "task: " << relativeTo(dir, m.task_file) << "\n"
       << "bus: " << relativeTo(dir, m.bus_file) << "\n"
       << "cycles: " << m.cycles << "\n"
       << "period: " << g(m.period_s) << "\n"
@@ -162,7 +185,12 @@ void writeSessionManifest(const std::string& dir, const SessionManifest& m) {
   if (!m.golden.empty()) out << "golden: " << m.golden << "\n";
   if (m.stop_cycle) out << "stop_cycle: " << *m.stop_cycle << "\n";
   out.close();
-  if (!out) throw config::ConfigError(file, 0, "write error");
+  std::error_code ec;
+  if (out) fs::rename(tmp, file, ec);
+  if (!out || ec) {
+    fs::remove(tmp, ec);
+    throw config::ConfigError(file, 0, "write error");
+  }
 }
 
 // ---- perception log -------------------------------------------------------------------------
@@ -317,6 +345,8 @@ SessionRecorder::SessionRecorder(std::string dir, const std::vector<hal::CanBus*
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) throw config::ConfigError(dir_, 0, "cannot create the recording directory");
+  // A recording never mixes with an older one in the same folder.
+  removeSessionFiles(dir_);
   writer_ = std::make_unique<hal::CandumpWriter>(static_cast<std::FILE*>(nullptr), buffer_bytes, false);
   const std::int64_t period_us = std::max<std::int64_t>(1, period_ns_ / 1000);
   for (std::size_t b = 0; b < inner.size(); ++b) {
@@ -370,6 +400,16 @@ std::uint64_t SessionRecorder::linesDropped() const { return writer_->linesDropp
 
 std::uint64_t SessionRecorder::finish(const std::string& name, const std::string& task_file, const std::string& bus_file,
                                       const FirmwareOptions& options, double period_s) {
+  try {
+    return writeSession(name, task_file, bus_file, options, period_s);
+  } catch (...) {
+    removeSessionFiles(dir_);  // a session folder holds a complete session or nothing
+    throw;
+  }
+}
+
+std::uint64_t SessionRecorder::writeSession(const std::string& name, const std::string& task_file,
+                                            const std::string& bus_file, const FirmwareOptions& options, double period_s) {
   writeGzipFile((fs::path(dir_) / "bus.log.gz").string(), writer_->text());
   {
     const std::lock_guard<std::mutex> lock(perception_mutex_);
@@ -380,6 +420,7 @@ std::uint64_t SessionRecorder::finish(const std::string& name, const std::string
   m.recorded_by = "ramo-firmware";
   m.task_file = task_file;
   m.bus_file = bus_file;
+  snapshotSessionConfig(dir_, m);
   m.cycles = std::max<std::uint64_t>(1, complete_cycles_);
   m.period_s = period_s;
   m.perception_max_age_s = options.perception_max_age_s;
@@ -389,6 +430,48 @@ std::uint64_t SessionRecorder::finish(const std::string& name, const std::string
   if (stop_cycle_ && *stop_cycle_ < m.cycles) m.stop_cycle = stop_cycle_;
   writeSessionManifest(dir_, m);
   return m.cycles;
+}
+
+// ---- relocatable sessions ------------------------------------------------------------------
+
+void snapshotSessionConfig(const std::string& dir, SessionManifest& m) {
+  const fs::path d(dir);
+  const fs::path task_dir = fs::path(m.task_file).parent_path();
+  YAML::Node task = config::loadYamlFile(m.task_file);  // the loaders have checked it already
+  const auto copy = [](const fs::path& from, const fs::path& to) {
+    std::error_code ec;
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw config::ConfigError(to.string(), 0, "cannot copy " + from.string() + " into the session: " + ec.message());
+  };
+  // The task's references to other files, copied beside it and renamed in the copy.
+  const auto reference = [&](const char* section, const char* key, const char* as) {
+    YAML::Node n = task[section];
+    if (!n.IsMap() || !n[key] || !n[key].IsScalar()) return;
+    copy(resolve(task_dir.string(), n[key].as<std::string>()), d / as);
+    n[key] = as;
+  };
+  reference("robot", "urdf", "session-robot.urdf");
+  reference("model", "file", "session-model.yaml");
+  YAML::Emitter out;
+  out << task;
+  const std::string task_copy = (d / "session-task.yaml").string();
+  {
+    std::ofstream f(task_copy, std::ios::binary | std::ios::trunc);
+    f << "# The task of this session, copied at recording from " << fs::absolute(m.task_file).string() << "\n"
+      << out.c_str() << "\n";
+    f.close();
+    if (!f) throw config::ConfigError(task_copy, 0, "write error");
+  }
+  copy(m.bus_file, d / "session-bus.yaml");
+  m.task_file = task_copy;
+  m.bus_file = (d / "session-bus.yaml").string();
+}
+
+void removeSessionFiles(const std::string& dir) {
+  for (const char* name : kSessionFiles) {
+    std::error_code ec;
+    fs::remove(fs::path(dir) / name, ec);
+  }
 }
 
 }  // namespace ramo::firmware

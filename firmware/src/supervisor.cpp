@@ -32,6 +32,7 @@ const char* toString(HoldReason r) {
     case HoldReason::kBlockedPath: return "blocked: obstacle on the path ahead";
     case HoldReason::kBlockedSkin: return "blocked: person near the skin";
     case HoldReason::kBlockedJointLimit: return "blocked: joint at its limit";
+    case HoldReason::kBlockedSingularity: return "blocked: arm at a singularity";
     case HoldReason::kNoProgress: return "blocked: no progress";
   }
   return "?";
@@ -64,6 +65,10 @@ HoldReason Application<D>::blockedReason() const {
   if (out_.min_skin_distance < 0.15) return HoldReason::kBlockedSkin;
   if (out_.faults.has(Fault::kJointLimit)) return HoldReason::kBlockedJointLimit;
   if (out_.min_traj_distance < near) return HoldReason::kBlockedPath;
+  // The path asks for a pose this configuration cannot take (e.g. the UR wrist centre pulled
+  // onto the shoulder singularity when the object moved towards the base): the tool lags in
+  // the direction the arm has lost, and no obstacle explains the stall (docs/controller.md).
+  if (out_.sigma_min < cfg.gains.damping_zone) return HoldReason::kBlockedSingularity;
   return HoldReason::kNoProgress;
 }
 

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ramo/config/bus_loader.hpp"
 #include "ramo/config/file_check.hpp"
+#include "ramo/hal/candump.hpp"
 #include "ramo/plant/session_replay.hpp"
 
 namespace ramo::cli {
@@ -149,11 +151,38 @@ int runInfo(const SessionCliOptions& o) {
       points_max = std::max(points_max, r.points.size());
     }
   }
-  const std::string log = firmware::readFileMaybeGzip((fs::path(m.dir) / m.bus_log).string());
-  std::size_t lines = 0;
-  for (char c : log) lines += c == '\n' ? 1u : 0u;
+  // Validated as the replay reads it: every non-blank line a candump frame.
+  const std::string log_path = (fs::path(m.dir) / m.bus_log).string();
+  const std::string log = firmware::readFileMaybeGzip(log_path);
+  std::size_t frames = 0, line_no = 0, bad = 0, first_bad = 0;
+  hal::CandumpParseResult first_error = hal::CandumpParseResult::kOk;
+  hal::CandumpRecord rec;
+  for (std::size_t pos = 0; pos < log.size();) {
+    const std::size_t nl = log.find('\n', pos);
+    const std::size_t end = nl == std::string::npos ? log.size() : nl;
+    ++line_no;
+    const hal::CandumpParseResult pr = hal::parseCandumpLine(std::string_view(log).substr(pos, end - pos), rec);
+    if (pr == hal::CandumpParseResult::kOk) {
+      ++frames;
+    } else if (pr != hal::CandumpParseResult::kBlank && bad++ == 0) {
+      first_bad = line_no;
+      first_error = pr;
+    }
+    pos = end + 1;
+  }
+  if (bad != 0) {
+    throw config::ConfigError(log_path, static_cast<int>(first_bad),
+                              std::string("bus log: ") + hal::toString(first_error) + " (" + std::to_string(bad) + " of " +
+                                  std::to_string(line_no) + " lines malformed): not a candump -l log");
+  }
+  if (frames == 0) throw config::ConfigError(log_path, 0, "bus log: no frame");
+  const std::size_t lines = frames;
+  // The task and bus it names load as the replay would load them.
+  const std::size_t dofs = firmware::sessionToolDofs(m);
+  const config::BusConfig bus = config::loadAndCheckBusConfig(m.bus_file);
   std::cout << "session " << m.name << " (recorded by " << m.recorded_by << ")\n"
-            << "  task " << m.task_file << "\n  bus  " << m.bus_file << "\n"
+            << "  task " << m.task_file << " (" << dofs << " tool DOF)\n  bus  " << m.bus_file << " (" << bus.buses.size()
+            << " buses)\n"
             << "  " << m.cycles << " cycles of " << m.period_s * 1e3 << " ms\n"
             << "  bus log: " << lines << " frames\n"
             << "  perception: " << objects << " object poses, " << clouds << " clouds (up to " << points_max << " points)\n"

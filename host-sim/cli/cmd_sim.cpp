@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/config/file_check.hpp"
+#include "ramo/firmware/session_record.hpp"
 #include "ramo/sim/report.hpp"
 #include "ramo/sim/simulator.hpp"
 
@@ -30,8 +31,9 @@ int runSim(const SimCliOptions& o) {
     throw config::ConfigError(so.out_dir, 0, "--out: exists and is not a directory");
   }
   const std::vector<std::string> inputs = {o.scenario, sc.task_file, sc.bus_file};
-  for (const char* name : {"signals.csv", "bus.log", "metrics.json", "report_data.json", "report.html", "session.yaml",
-                           "bus.log.gz", "perception.bin.gz", "golden.txt.gz"}) {
+  std::vector<std::string> outputs(std::begin(sim::kOutputFiles), std::end(sim::kOutputFiles));
+  outputs.insert(outputs.end(), std::begin(firmware::kSessionFiles), std::end(firmware::kSessionFiles));
+  for (const std::string& name : outputs) {
     const std::string f = (std::filesystem::path(so.out_dir) / name).string();
     if (std::error_code ec; std::filesystem::exists(so.out_dir, ec)) config::requireOutputFile(f, "--out", inputs);
   }

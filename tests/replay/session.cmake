@@ -25,6 +25,14 @@ if(RAMO_BUILD_TOOLS)
   add_test(NAME cli_session_replay_recorded_E COMMAND ramo session replay ${CMAKE_CURRENT_BINARY_DIR}/session_out/E --json)
   set_tests_properties(cli_session_replay_recorded_E PROPERTIES LABELS replay FIXTURES_REQUIRED session_E
                        PASS_REGULAR_EXPRESSION "\"golden\": \"identical\"")
+  # Relocatable: the recorded session copied two levels deeper (its manifest names only files
+  # of its own folder, the configuration included) replays identical.
+  add_test(NAME cli_session_copy_E COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_BINARY_DIR}/session_out/E
+           ${CMAKE_CURRENT_BINARY_DIR}/session_moved/a/b/E)
+  set_tests_properties(cli_session_copy_E PROPERTIES LABELS replay FIXTURES_REQUIRED session_E FIXTURES_SETUP session_E_moved)
+  add_test(NAME cli_session_replay_moved_E COMMAND ramo session replay ${CMAKE_CURRENT_BINARY_DIR}/session_moved/a/b/E)
+  set_tests_properties(cli_session_replay_moved_E PROPERTIES LABELS replay FIXTURES_REQUIRED session_E_moved
+                       PASS_REGULAR_EXPRESSION "golden: identical")
   # Shortened to 500 cycles against the full golden: the stream ends early -> differs, exit 1.
   add_test(NAME cli_session_replay_short_differs COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
            "-DARGS=session;replay;${CMAKE_CURRENT_BINARY_DIR}/session_out/E;--cycles;500"

@@ -49,10 +49,10 @@ std::string copySession(const std::string& from, const std::string& name) {
   const std::string to = from + "_" + name;
   fs::remove_all(to);
   fs::create_directories(to);
-  for (const char* f : {"session.yaml", "bus.log.gz", "perception.bin.gz", "golden.txt.gz"}) {
+  for (const char* f : firmware::kSessionFiles) {
     fs::copy_file(fs::path(from) / f, fs::path(to) / f);
   }
-  // The manifest's task and bus paths are relative to the directory: same depth, same parent.
+  // The session holds the configuration it was recorded with (kSessionFiles): a copy replays.
   return to;
 }
 

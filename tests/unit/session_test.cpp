@@ -185,6 +185,50 @@ TEST_F(SessionFiles, ManifestErrorsNameTheLine) {
             std::string::npos);
 }
 
+TEST_F(SessionFiles, LogsAndGoldenAreFilesOfTheSessionFolder) {
+  // bus_log: /etc/passwd was taken, and a path out of the folder breaks when it moves.
+  for (const char* bad : {"bus_log: /etc/passwd\n", "perception: ../perception.bin.gz\n", "golden: sub/golden.txt.gz\n",
+                          "bus_log: ..\n"}) {
+    validSession(bad);
+    const std::string e = errorOf([&] { static_cast<void>(firmware::loadSessionManifest(dir_)); });
+    EXPECT_NE(e.find("expected a file name inside the session folder"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("session.yaml:7"), std::string::npos) << e;
+  }
+}
+
+TEST_F(SessionFiles, AFailedGzipWriteLeavesTheOldFile) {
+  firmware::writeGzipFile(path("s.gz"), "old");
+  // A directory named like the temporary file makes the write fail before the rename.
+  fs::create_directory(path("s.gz.tmp"));
+  EXPECT_NE(errorOf([&] { firmware::writeGzipFile(path("s.gz"), "new"); }), "(no error)");
+  EXPECT_EQ(firmware::readFileMaybeGzip(path("s.gz")), "old");
+  fs::remove(path("s.gz.tmp"));
+  firmware::writeGzipFile(path("s.gz"), "new");
+  EXPECT_EQ(firmware::readFileMaybeGzip(path("s.gz")), "new");
+  EXPECT_FALSE(fs::exists(path("s.gz.tmp")));
+}
+
+TEST_F(SessionFiles, ASnapshotMakesTheSessionRelocatable) {
+  validSession();
+  firmware::SessionManifest m = firmware::loadSessionManifest(dir_);
+  firmware::snapshotSessionConfig(dir_, m);
+  firmware::writeSessionManifest(dir_, m);
+  for (const char* f : {"session-task.yaml", "session-bus.yaml", "session-robot.urdf", "session-model.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(path(f))) << f;
+  }
+  // Moved two levels deeper: every file the manifest names is inside the folder.
+  const std::string moved = dir_ + "_moved/a/b";
+  fs::create_directories(moved);
+  fs::rename(dir_, moved + "/s");
+  const firmware::SessionManifest n = firmware::loadSessionManifest(moved + "/s");
+  EXPECT_EQ(fs::path(n.task_file).parent_path(), fs::path(moved + "/s"));
+  EXPECT_EQ(firmware::sessionToolDofs(n), 1u);
+  firmware::SessionReplay<SuctionDims> r(n);  // loads the copied task, URDF, model and bus
+  EXPECT_EQ(r.run(), 10u);
+  fs::rename(moved + "/s", dir_);
+  fs::remove_all(dir_ + "_moved");
+}
+
 TEST_F(SessionFiles, AMalformedBusLogLineIsAnErrorWithItsLine) {
   validSession();
   firmware::writeGzipFile(path("bus.log.gz"), "(1700000000.000000) can0 080# T\n(1700000000.001000) can0 18Z#00 R\n");

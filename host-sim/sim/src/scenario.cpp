@@ -239,6 +239,7 @@ class Loader {
 
   void object(const YAML::Node& n, Scenario& s) const {
     r_.allowKeys(n, {"pose", "shape", "radius", "size", "length", "moves"}, "object");
+    s.object_line = config::lineOf(n);
     if (n["pose"]) {
       s.object_pose = r_.pose(n["pose"], "object.pose");
       r_.allWithin(n["pose"], {s.object_pose->p.x(), s.object_pose->p.y(), s.object_pose->p.z()}, "object.pose.position (m)",

@@ -275,6 +275,12 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   } else {
     throw config::ConfigError(sc.file, 0, "object.shape: the task's surface has no default solid; give object.shape");
   }
+  // Every pose the object takes (start, after each move) keeps the goal manifold within reach.
+  config::checkGoalReach(chain, task->manifold, object0, sc.file, sc.object_line);
+  for (const ObjectMove& m : sc.object_moves) {
+    config::checkGoalReach(chain, task->manifold, objectPoseAt(object0, sc.object_moves, m.t + m.duration), sc.file,
+                           sc.object_line);
+  }
   const World world(sc, object0, object_shape, object_local);
 
   // Skin: the task's cells on the skin bus.
@@ -741,6 +747,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     m.recorded_by = "ramo sim";
     m.task_file = sc.task_file;
     m.bus_file = sc.bus_file;
+    firmware::snapshotSessionConfig(opt.out_dir, m);
     m.cycles = recorded;
     m.period_s = dt;
     m.perception_max_age_s = fo.perception_max_age_s;
@@ -928,12 +935,35 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
 
 }  // namespace
 
+namespace {
+void removeOutputs(const std::string& dir) {
+  if (dir.empty()) return;
+  for (const char* name : kOutputFiles) {
+    std::error_code ec;  // absent is fine; a file that cannot be removed shows up below
+    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+  }
+  firmware::removeSessionFiles(dir);
+}
+}  // namespace
+
 SimResult runScenario(const Scenario& scenario, const SimOptions& options) {
   SimResult r;
-  if (scenario.deployment == Deployment::kSuction) {
-    runDeployment<SuctionDims>(scenario, options, r);
-  } else {
-    runDeployment<GripperDims>(scenario, options, r);
+  removeOutputs(options.out_dir);
+  for (const char* name : kOutputFiles) {
+    if (std::error_code ec; !options.out_dir.empty() && std::filesystem::exists(std::filesystem::path(options.out_dir) / name, ec)) {
+      throw config::ConfigError((std::filesystem::path(options.out_dir) / name).string(), 0,
+                                "cannot remove the previous run's output (the new run would mix with it)");
+    }
+  }
+  try {
+    if (scenario.deployment == Deployment::kSuction) {
+      runDeployment<SuctionDims>(scenario, options, r);
+    } else {
+      runDeployment<GripperDims>(scenario, options, r);
+    }
+  } catch (...) {
+    removeOutputs(options.out_dir);
+    throw;
   }
   return r;
 }

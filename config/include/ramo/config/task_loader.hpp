@@ -12,6 +12,7 @@
 
 #include "ramo/config/error.hpp"
 #include "ramo/config/model_loader.hpp"
+#include "ramo/config/reach.hpp"
 #include "ramo/config/task_manifold_loader.hpp"
 #include "ramo/config/urdf_loader.hpp"
 #include "ramo/core/controller/controller.hpp"
@@ -131,6 +132,7 @@ template <class D>
   TaskManifold<D::kToolDofs> tm = toTaskManifold<D::kToolDofs>(d.manifold);
   t->manifold = tm.manifold;
   t->object_pose = tm.object_pose;
+  checkGoalReach(t->chain, t->manifold, t->object_pose, d.file, d.manifold.object_line);
   // Hulls.
   atMost(d.tool_hull_line, "hulls.tool spheres", d.tool_hull.size(), D::kToolHullSpheres, "Dims::kToolHullSpheres");
   atMost(d.traj_hull_line, "hulls.trajectory spheres", d.traj_hull.size(), D::kTrajHullSpheres,

@@ -30,6 +30,7 @@ struct TaskManifoldDescription {
   std::vector<double> lower, upper;              ///< per chi_am DOF (2 + tool.size()), units of the DOF
   std::vector<std::optional<double>> preferred;  ///< per chi_am DOF
   int tool_line = 0;                             ///< line of `tool.dofs`, for count errors
+  int object_line = 0;                           ///< line of `object:`, for the reach check
 };
 
 /// Reads and validates `path`. Throws ConfigError with file:line.

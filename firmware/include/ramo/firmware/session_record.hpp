@@ -42,9 +42,18 @@ namespace ramo::firmware {
 /// Reads a whole file, gunzipping it when it is gzip (plain files are read as they are).
 /// Throws config::ConfigError(path, 0, ...) when it cannot be read or is corrupt.
 [[nodiscard]] std::string readFileMaybeGzip(const std::string& path);
-/// Writes `data` gzip-compressed (`level` 1 fastest .. 9 smallest) to `path`. Throws
-/// config::ConfigError on failure.
+/// Writes `data` gzip-compressed (`level` 1 fastest .. 9 smallest) to `path`, through
+/// `path`.tmp renamed into place when complete (a failed write leaves the old file, never a
+/// truncated one). Throws config::ConfigError on failure.
 void writeGzipFile(const std::string& path, std::string_view data, int level = 6);
+
+/// The files of a session folder (docs/recording.md): the manifest, the logs, the golden
+/// and the copy of the configuration it was recorded with (snapshotSessionConfig).
+inline constexpr const char* kSessionFiles[] = {"session.yaml",      "bus.log.gz",         "perception.bin.gz",
+                                                "golden.txt.gz",     "session-task.yaml",  "session-bus.yaml",
+                                                "session-robot.urdf", "session-model.yaml"};
+/// Removes kSessionFiles from `dir` (absent ones are fine).
+void removeSessionFiles(const std::string& dir);
 
 // ---- the manifest --------------------------------------------------------------------------
 
@@ -74,6 +83,11 @@ struct SessionManifest {
 [[nodiscard]] SessionManifest loadSessionManifest(const std::string& dir);
 /// Writes DIR/session.yaml (paths written relative to DIR). Throws on I/O errors.
 void writeSessionManifest(const std::string& dir, const SessionManifest& m);
+/// Makes a session relocatable: copies the task file (with its URDF and model, the task's
+/// references renamed in the copy) and the bus file into `dir` as session-*.yaml/urdf and
+/// points `m` at the copies. A session folder then replays wherever it is moved, with the
+/// configuration it was recorded with. Throws config::ConfigError.
+void snapshotSessionConfig(const std::string& dir, SessionManifest& m);
 
 // ---- perception updates --------------------------------------------------------------------
 
@@ -165,13 +179,18 @@ class SessionRecorder {
   /// The cycle thread, after each cycle: `cycles_done` cycles are complete; `faults` the
   /// application's (a stop signal taken in this cycle is recorded). Allocation-free.
   void afterCycle(std::uint64_t cycles_done, std::uint32_t faults);
-  /// Writes bus.log.gz, perception.bin.gz and session.yaml; returns the cycles recorded.
+  /// Writes bus.log.gz, perception.bin.gz and session.yaml (last); returns the cycles
+  /// recorded. On failure (a full disk) the folder's session files are removed before the
+  /// error propagates: it holds a complete session or none (the constructor removed an
+  /// older one).
   std::uint64_t finish(const std::string& name, const std::string& task_file, const std::string& bus_file,
                        const FirmwareOptions& options, double period_s);
   [[nodiscard]] std::uint64_t linesDropped() const;
 
  private:
   [[nodiscard]] std::uint64_t cycleOf(std::int64_t stamp_ns) const;
+  std::uint64_t writeSession(const std::string& name, const std::string& task_file, const std::string& bus_file,
+                             const FirmwareOptions& options, double period_s);
   std::string dir_;
   std::int64_t period_ns_;
   std::unique_ptr<hal::CandumpWriter> writer_;

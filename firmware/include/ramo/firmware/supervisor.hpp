@@ -27,6 +27,7 @@ enum class HoldReason : std::uint8_t {
   kBlockedPath,      ///< no progress, an obstacle on the path ahead (trajectory hull)
   kBlockedSkin,      ///< no progress, a person near a skin cell
   kBlockedJointLimit,///< no progress, a joint at its limit
+  kBlockedSingularity,///< no progress, the arm near a singularity (sigma_min in the damping zone)
   kNoProgress,       ///< no progress and none of the above near (e.g. the goal out of reach)
 };
 [[nodiscard]] const char* toString(HoldReason r);

@@ -2,8 +2,8 @@
 format: ramo-session 1
 name: A_gripper_cylinder_obstacle
 recorded_by: ramo sim
-task: ../../../../config/tasks/gripper_cylinder.yaml
-bus: ../../../../config/buses/ur10e_3bus.yaml
+task: session-task.yaml
+bus: session-bus.yaml
 cycles: 11059
 period: 0.001
 perception_max_age: 0.25

@@ -2,8 +2,8 @@
 format: ramo-session 1
 name: B_suction_bin
 recorded_by: ramo sim
-task: ../../../../config/tasks/suction_sphere.yaml
-bus: ../../../../config/buses/ur10e_3bus.yaml
+task: session-task.yaml
+bus: session-bus.yaml
 cycles: 7552
 period: 0.001
 perception_max_age: 0.25

@@ -125,6 +125,7 @@ struct Scenario {
   double blocked_timeout_s = 0.0;  ///< firmware option: blocked longer than this -> safe stop (0: hold)
   // scene
   std::optional<Pose> object_pose;  ///< default: the task's object pose
+  int object_line = 0;              ///< line of `object:` (0: none), for the reach check
   Vec3 object_offset = Vec3::Zero();  ///< added to the object's start position (campaigns), m
   double object_yaw = 0.0;            ///< rotation of the start pose about world z (campaigns), rad
   std::optional<Shape> object_shape;  ///< default: from the task's surface

@@ -58,8 +58,16 @@ struct SimResult {
   std::string report_data_json;        ///< the content of report_data.json
 };
 
+/// The files a run writes into SimOptions::out_dir; with --record also
+/// firmware::kSessionFiles (the run's output set is both).
+inline constexpr const char* kOutputFiles[] = {"signals.csv", "bus.log", "metrics.json", "report_data.json", "report.html"};
+
 /// Runs a loaded scenario. Throws config::ConfigError for inputs that do not fit together
 /// (task/bus/deployment counts, names in faults, unreachable initial pose).
+/// With an output folder the run's output set is never a mix of two runs: the previous
+/// run's files (kOutputFiles, firmware::kSessionFiles) are removed before the run starts, and when the run fails
+/// (an exception: bad input, a full disk) the files it had begun are removed before the
+/// error propagates. A folder holds either one complete run or none.
 [[nodiscard]] SimResult runScenario(const Scenario& scenario, const SimOptions& options = {});
 /// loadScenario() + runScenario().
 [[nodiscard]] SimResult runScenarioFile(const std::string& path, const SimOptions& options = {});
