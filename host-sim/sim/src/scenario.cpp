@@ -32,7 +32,7 @@ const char* toString(FaultKind k) {
 const char* toString(Outcome o) { return o == Outcome::kGoalReached ? "goal_reached" : "safe_stop"; }
 
 void parseExpected(const config::YamlReader& r, const YAML::Node& n, double duration_s, Expected& out) {
-  r.allowKeys(n, {"outcome", "min_clearance", "max_time", "faults"}, "expected");
+  r.allowKeys(n, {"outcome", "min_clearance", "max_time", "faults", "hold_reason"}, "expected");
   const YAML::Node o = r.required(n, "outcome", "expected");
   const std::string v = r.text(o, "expected.outcome");
   if (v == "goal_reached") {
@@ -45,6 +45,8 @@ void parseExpected(const config::YamlReader& r, const YAML::Node& n, double dura
   out.min_clearance_m.reset();
   out.max_time_s.reset();
   out.faults.clear();
+  out.hold_reason.clear();
+  if (n["hold_reason"]) out.hold_reason = r.text(n["hold_reason"], "expected.hold_reason");
   if (n["min_clearance"]) out.min_clearance_m = r.number(n["min_clearance"], "expected.min_clearance");
   if (n["max_time"]) {
     out.max_time_s = r.positive(n["max_time"], "expected.max_time");

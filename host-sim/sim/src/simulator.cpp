@@ -816,6 +816,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       }
     }
   }
+  if (!ex.hold_reason.empty() && res.hold_reason != ex.hold_reason) {
+    res.unmet.push_back("hold_reason: expected '" + ex.hold_reason + "', got '" + res.hold_reason + "'");
+  }
   if (ex.min_clearance_m && !(res.min_clearance_m >= *ex.min_clearance_m)) {
     res.unmet.push_back("min_clearance: " + std::to_string(res.min_clearance_m) + " m, expected >= " +
                         std::to_string(*ex.min_clearance_m) + " m");

@@ -105,6 +105,7 @@ struct Expected {
   std::optional<double> min_clearance_m;  ///< ground-truth clearance of tool and trajectory never below
   std::optional<double> max_time_s;       ///< goal reached (or stopped) by this time
   std::vector<std::string> faults;        ///< safe_stop: reasons that must be among the faults (fwFaultText)
+  std::string hold_reason;                ///< the supervisor's last hold reason must be this ("": not checked)
 };
 
 enum class Deployment { kSuction, kGripper };
