@@ -24,6 +24,9 @@ find_package(ccd REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(hal)
+if(RAMO_BUILD_TOOLS OR RAMO_BUILD_TESTS)
+  add_subdirectory(host-sim/alloc_count)  # the counting allocator of the alloc tests and `ramo bench`
+endif()
 if(RAMO_BUILD_TOOLS OR RAMO_BUILD_FIRMWARE)
   add_subdirectory(config)
   add_subdirectory(firmware)

@@ -15,3 +15,6 @@ endif()
 if(TARGET ramo_learn)
   target_link_libraries(ramo PRIVATE ramo::learn)
 endif()
+# `ramo bench` counts the allocations inside the timed cycles (host-sim/alloc_count): this
+# gives the whole CLI the counting malloc, inert until bench's timed cycles.
+target_link_libraries(ramo PRIVATE ramo::alloc_count)

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ramo/alloc_count/alloc_count.hpp"
 #include "ramo/config/file_check.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/firmware/rt_setup.hpp"
@@ -55,67 +56,14 @@
 #endif
 
 // ---- allocation counting -----------------------------------------------------------------
-// The bench counts the heap allocations made inside the timed cycles: the C allocator entry
-// points of this executable forward to glibc and count while t_counting is set (only on the
-// bench thread, only around cycle()). operator new of libstdc++ calls malloc, so C++
-// allocations are counted too (checked by a self-test before each run). Sanitizers own
+// The heap allocations inside the timed cycles are counted by ramo::alloc_count
+// (host-sim/alloc_count, the same counting allocator as the allocation tests): a Scope lives
+// around each cycle() on the bench thread only. Linking it gives every `ramo` subcommand the
+// counting malloc/operator new, inert (one relaxed atomic load per allocation) until a Scope
+// exists, i.e. until bench's timed cycles; alloc_count.cpp says why no other split. Before a
+// run, alloc_count::hookWorks() checks that C and C++ allocations are seen. Sanitizers own
 // malloc themselves: there the count is not available and the bench says so
 // (tests/alloc/session_replay_alloc_test.cpp is the proof that does not depend on this hook).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define RAMO_BENCH_COUNT_ALLOCS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define RAMO_BENCH_COUNT_ALLOCS 0
-#endif
-#endif
-#ifndef RAMO_BENCH_COUNT_ALLOCS
-#define RAMO_BENCH_COUNT_ALLOCS 1
-#endif
-
-namespace {
-thread_local bool t_counting = false;
-thread_local long t_allocations = 0;
-}  // namespace
-
-#if RAMO_BENCH_COUNT_ALLOCS
-#include <cerrno>
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-
-void* malloc(std::size_t n) {
-  if (t_counting) ++t_allocations;
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t a, std::size_t b) {
-  if (t_counting) ++t_allocations;
-  return __libc_calloc(a, b);
-}
-void* realloc(void* p, std::size_t n) {
-  if (t_counting) ++t_allocations;
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-void* aligned_alloc(std::size_t al, std::size_t n) {
-  if (t_counting) ++t_allocations;
-  return __libc_memalign(al, n);
-}
-void* memalign(std::size_t al, std::size_t n) {
-  if (t_counting) ++t_allocations;
-  return __libc_memalign(al, n);
-}
-int posix_memalign(void** out, std::size_t al, std::size_t n) {
-  if (t_counting) ++t_allocations;
-  void* p = __libc_memalign(al, n);
-  if (p == nullptr) return ENOMEM;
-  *out = p;
-  return 0;
-}
-}
-#endif
 
 namespace ramo::cli {
 namespace {
@@ -416,30 +364,6 @@ void fifo(const RtState& rt, bool on) {
   }
 }
 
-/// True when the counting hook sees C and C++ allocations on this thread.
-bool allocHookWorks() {
-#if RAMO_BENCH_COUNT_ALLOCS
-  static void* volatile sink = nullptr;  // the pointers escape: no new/delete elision
-  static_cast<void>(sink);
-  t_allocations = 0;
-  t_counting = true;
-  auto* p = new std::vector<int>(16);
-  sink = p;
-  void* q = std::malloc(32);
-  sink = q;
-  t_counting = false;
-  std::free(q);
-  delete p;
-  const bool escaped = sink != nullptr;
-  sink = nullptr;
-  const bool ok = escaped && t_allocations >= 3;  // the vector object, its buffer, malloc
-  t_allocations = 0;
-  return ok;
-#else
-  return false;
-#endif
-}
-
 // ---- finding the default session -------------------------------------------------------------
 
 constexpr const char* kDefaultScenario = "config/scenarios/B_suction_bin_50k.yaml";
@@ -509,15 +433,17 @@ RunResult timedRun(const SessionManifest& m, int passes, std::uint64_t want_cycl
       const std::int64_t p0 = wallNs();
       replay.prepare();
       const std::int64_t p1 = wallNs();
+      {
+        const alloc_count::Scope counting;  // its own few instructions outside callgrind's window
 #if RAMO_BENCH_CALLGRIND
-      if (callgrind) CALLGRIND_TOGGLE_COLLECT;
+        if (callgrind) CALLGRIND_TOGGLE_COLLECT;
 #endif
-      t_counting = true;
-      replay.cycle();
-      t_counting = false;
+        replay.cycle();
 #if RAMO_BENCH_CALLGRIND
-      if (callgrind) CALLGRIND_TOGGLE_COLLECT;
+        if (callgrind) CALLGRIND_TOGGLE_COLLECT;
 #endif
+        r.allocations += counting.allocations();
+      }
       const std::int64_t p2 = wallNs();
       prepare_ns += p1 - p0;
       cycle_ns += p2 - p1;
@@ -535,8 +461,6 @@ RunResult timedRun(const SessionManifest& m, int passes, std::uint64_t want_cycl
     r.command_hash_per_pass.push_back(firmware::commandHash(app));
     r.cloud_points = std::max(r.cloud_points, app.perception().cloud().size());
   }
-  r.allocations = t_allocations;
-  t_allocations = 0;
   return r;
 }
 
@@ -561,7 +485,7 @@ int bench(const BenchOptions& o, const SessionManifest& m, double record_s, std:
   const bool use_clock = !o.callgrind && !o.no_clock;
   std::int64_t (*clock)() = use_clock ? (o.cpu_clock ? &threadCpuNs : &wallNs) : nullptr;
   const RtState rt = setUpRt(!o.no_rt && !o.callgrind);
-  const bool hook = allocHookWorks();
+  const bool hook = alloc_count::hookWorks();
   const RunResult r = timedRun<D>(m, passes, want, clock, rt, o.callgrind);
   const std::vector<Sample>& s = r.samples;
   if (s.empty()) {

@@ -1,30 +1,43 @@
 #pragma once
-/// Counts heap allocations (malloc, calloc, realloc, aligned variants and every
-/// operator new) made by the current thread while an AllocGuard is alive. Linking
-/// `ramo_alloc_guard` replaces the allocator entry points of the test executable; the
-/// real work is forwarded to glibc's __libc_* functions. Not usable with ASan (which
-/// owns malloc itself), so sanitizer builds skip the allocation tests.
+/// The allocation tests' guard: counts the heap allocations (malloc, calloc, realloc, aligned
+/// variants and every operator new) made by the current thread while an AllocGuard is alive.
+/// The counting is ramo::alloc_count (host-sim/alloc_count), linked through
+/// `ramo_alloc_guard`, which replaces the allocator entry points of the test executable; in
+/// the alloc-check build the outermost guard also makes Eigen assert on any heap use. Not
+/// usable with ASan (which owns malloc itself), so sanitizer builds skip the allocation tests.
 
 #include <cstddef>
+
+#include "ramo/alloc_count/alloc_count.hpp"
+
+#if defined(RAMO_ALLOC_CHECK)
+#include <Eigen/Core>
+#endif
 
 namespace ramo::test {
 
 class AllocGuard {
  public:
-  AllocGuard();
-  ~AllocGuard();
+  AllocGuard() {
+#if defined(RAMO_ALLOC_CHECK)
+    if (count_.outermost()) Eigen::internal::set_is_malloc_allowed(false);
+#endif
+  }
+  ~AllocGuard() {
+#if defined(RAMO_ALLOC_CHECK)
+    if (count_.outermost()) Eigen::internal::set_is_malloc_allowed(true);
+#endif
+  }
   AllocGuard(const AllocGuard&) = delete;
   AllocGuard& operator=(const AllocGuard&) = delete;
 
   /// Allocations by this thread since construction.
-  [[nodiscard]] long allocations() const;
+  [[nodiscard]] long allocations() const { return count_.allocations(); }
   /// Bytes requested by this thread since construction.
-  [[nodiscard]] std::size_t bytes() const;
+  [[nodiscard]] std::size_t bytes() const { return count_.bytes(); }
 
  private:
-  long start_count_;
-  std::size_t start_bytes_;
-  bool outer_;
+  alloc_count::Scope count_;
 };
 
 }  // namespace ramo::test

@@ -2,14 +2,18 @@
 // tests that rely on it prove nothing.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <memory>
+#include <new>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "alloc_guard.hpp"
+#include "ramo/alloc_count/alloc_count.hpp"
 
 namespace {
 
@@ -39,6 +43,45 @@ TEST(AllocGuard, CountsEigenDynamicMatrix) {
   EXPECT_DOUBLE_EQ(m.trace(), 7.0);
 }
 #endif
+
+TEST(AllocGuard, CountsCallocReallocAndAlignedNew) {
+  ramo::test::AllocGuard g;
+  void* volatile c = std::calloc(4, 8);
+  void* volatile r = std::realloc(c, 128);
+  std::free(r);
+  struct alignas(64) Wide {
+    double x[8];
+  };
+  auto w = std::make_unique<Wide>();
+  EXPECT_EQ(g.allocations(), 3);
+  EXPECT_GE(g.bytes(), 32u + 128u + sizeof(Wide));
+  w->x[0] = 1.0;
+  EXPECT_DOUBLE_EQ(w->x[0], 1.0);
+}
+
+// What `ramo bench` checks before it counts: the hook is linked and sees C and C++ calls.
+TEST(AllocGuard, HookSelfTestPasses) { EXPECT_TRUE(ramo::alloc_count::hookWorks()); }
+
+// A guard counts its own thread only: another thread's allocations, made while the guard is
+// alive, are not in it (bench counts the bench thread, not the perception hand-off).
+TEST(AllocGuard, OtherThreadsAreNotCounted) {
+  std::atomic<int> stage{0};
+  std::thread t([&stage] {
+    while (stage.load() == 0) std::this_thread::yield();
+    auto p = std::make_unique<std::vector<double>>(100);
+    (*p)[0] = 1.0;
+    stage.store(2);
+  });
+  long seen = -1;
+  {
+    ramo::test::AllocGuard g;
+    stage.store(1);
+    while (stage.load() != 2) std::this_thread::yield();
+    seen = g.allocations();
+  }
+  t.join();
+  EXPECT_EQ(seen, 0);
+}
 
 TEST(AllocGuard, ZeroForStackWork) {
   ramo::test::AllocGuard g;
