@@ -24,12 +24,21 @@ endif()
 file(GLOB_RECURSE RAMO_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(ramo_config ${RAMO_CONFIG_SOURCES})
 add_library(ramo::config ALIAS ramo_config)
-target_include_directories(ramo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ramo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_include_directories(ramo_config SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ramo_config PUBLIC ramo::core yaml-cpp PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ramo::options)
+target_link_libraries(ramo_config PUBLIC ramo::core PRIVATE yaml-cpp ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ramo::options)
 if(TARGET ramo_hal)
   target_link_libraries(ramo_config PUBLIC ramo::hal)
 endif()
 if(TARGET ramo_learn)
   target_link_libraries(ramo_config PUBLIC ramo::learn)
 endif()
+
+# ramo::config_yaml — YamlReader (internal/ramo/config/yaml_reader.hpp) for the few loaders
+# outside config that read YAML themselves (firmware's session manifest, host-sim's scenarios
+# and campaigns). Not part of ramo::config's public headers (issue 20): yaml-cpp is parsed only
+# by the translation units that read YAML, not by every one that loads a task.
+add_library(ramo_config_yaml INTERFACE)
+add_library(ramo::config_yaml ALIAS ramo_config_yaml)
+target_include_directories(ramo_config_yaml INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(ramo_config_yaml INTERFACE ramo::config yaml-cpp)

@@ -6,7 +6,7 @@ file(GLOB RAMO_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(ramo_firmware ${RAMO_FIRMWARE_SOURCES})
 add_library(ramo::firmware ALIAS ramo_firmware)
 target_include_directories(ramo_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ramo_firmware PUBLIC ramo::core ramo::hal ramo::config Threads::Threads PRIVATE ZLIB::ZLIB ramo::options)
+target_link_libraries(ramo_firmware PUBLIC ramo::core ramo::hal ramo::config Threads::Threads PRIVATE ramo::config_yaml ZLIB::ZLIB ramo::options)  # config_yaml: session_record.cpp
 
 add_executable(ramo-firmware ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(ramo-firmware PRIVATE ramo::firmware ramo::options)

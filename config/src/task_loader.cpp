@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "ramo/config/yaml_reader.hpp"
+#include "task_manifold_parse.hpp"
 
 namespace ramo::config {
 namespace {

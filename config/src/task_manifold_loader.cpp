@@ -2,6 +2,7 @@
 
 #include "ramo/config/file_check.hpp"
 #include "ramo/config/yaml_reader.hpp"
+#include "task_manifold_parse.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -4,4 +4,4 @@ file(GLOB RAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/src/*.cpp
 add_library(ramo_sim ${RAMO_SIM_SOURCES})
 add_library(ramo::sim ALIAS ramo_sim)
 target_include_directories(ramo_sim PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
-target_link_libraries(ramo_sim PUBLIC ramo::plant ramo_firmware ramo::config PRIVATE ramo::report nlohmann_json::nlohmann_json ramo::options)
+target_link_libraries(ramo_sim PUBLIC ramo::plant ramo_firmware ramo::config PRIVATE ramo::config_yaml ramo::report nlohmann_json::nlohmann_json ramo::options)

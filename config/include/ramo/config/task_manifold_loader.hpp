@@ -3,12 +3,13 @@
 /// the surface, the object pose, the tool DOF set, bounds (constraint 1) and preferred
 /// values (constraint 2) of the allowable manifold (paper sec. IV). Start-up code: it
 /// allocates and throws ConfigError(file, line, what) on any bad input. Other top-level
-/// sections of the task file are left to their own loaders.
+/// sections of the task file are left to their own loaders. No YAML parser header here
+/// (issue 20: this header reaches the firmware's translation units through task_loader.hpp);
+/// the parsing of an already read YAML tree is config's own (src/task_manifold_parse.hpp).
 
 #include <optional>
 #include <string>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 #include "ramo/config/error.hpp"
 #include "ramo/core/manifold/manifold.hpp"
@@ -34,9 +35,6 @@ struct TaskManifoldDescription {
 
 /// Reads and validates `path`. Throws ConfigError with file:line.
 [[nodiscard]] TaskManifoldDescription loadTaskManifoldDescription(const std::string& path);
-
-/// Same, from an already parsed task file (for a loader of the whole task).
-[[nodiscard]] TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::string& file);
 
 /// A manifold sized for a deployment plus the nominal object pose.
 template <int T>

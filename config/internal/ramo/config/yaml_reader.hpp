@@ -1,5 +1,8 @@
 #pragma once
 /// Shared YAML reading for every loader of config/: typed access with file:line errors.
+/// Not a public header of ramo::config (issue 20: yaml-cpp stays out of config/include, which
+/// the firmware's translation units include): the loaders outside config that read YAML
+/// (firmware's session manifest, host-sim's scenarios and campaigns) link ramo::config_yaml.
 /// Numbers may be written as plain decimals or as k*pi/m ("pi", "-pi/2", "3*pi/4").
 
 #include <yaml-cpp/yaml.h>
