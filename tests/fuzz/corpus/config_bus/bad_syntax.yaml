@@ -1,0 +1,2 @@
+cycle_period_ms: [1.0
+buses: {

@@ -1,0 +1,61 @@
+# Use case B (paper sec. VI-B): a suction cup picks a sphere from a bin, from above.
+# The whole task (docs/task-format.md): object, tool, robot, model, hulls, profile, gains, skin.
+object:
+  pose:
+    position: [0.547, 0.098, 0.081] # m, world: centre of the sphere (its top where the demos end)
+    rpy: [0.0, 0.0, 0.0]
+  surface:
+    type: sphere                   # tilt angles: (u, v) = (0, 0) is the top; poles at +-x_obj
+    radius: 0.04
+  bounds:
+    u: [-pi/4, pi/4]               # rad: tilt about x_obj
+    v: [-pi/4, pi/4]               # rad: tilt towards +x_obj
+  preferred:
+    u: 0.0
+    v: 0.0
+tool:
+  dofs: suction                    # [theta_z] (fig. 5)
+  initial_orientation:             # suction cup pointing down, x_tf = +x_world
+    rpy: [pi, 0.0, 0.0]
+  bounds:
+    theta_z: [-pi, pi]             # rad: the cup is symmetric about its axis
+robot:
+  urdf: ../robots/ur10e.urdf
+  base: base_link
+  tip: flange
+  tool_offset:                     # task frame at the lip of the suction cup
+    position: [0.0, 0.0, 0.12]
+    rpy: [0.0, 0.0, 0.0]
+  joint_acceleration: 4.0          # rad/s^2
+model:
+  file: ../models/bin.yaml         # learned by: ramo learn config/demos/bin/*.csv (vertical entry, fig. 2)
+  frame: object
+  demonstrated_object_pose:
+    position: [0.547, 0.098, 0.081]
+    rpy: [0.0, 0.0, 0.0]
+hulls:
+  tool:                            # cup and shaft, up the tool from the lip
+    - {centre: [0.0, 0.0, -0.02], radius: 0.025}
+    - {centre: [0.0, 0.0, -0.06], radius: 0.03}
+    - {centre: [0.0, 0.0, -0.10], radius: 0.035}
+    - {centre: [0.0, 0.0, -0.15], radius: 0.045}
+  trajectory:
+    - {centre: [0.0, 0.0, -0.02], radius: 0.025}
+    - {centre: [0.0, 0.0, -0.08], radius: 0.035}
+    - {centre: [0.0, 0.0, -0.15], radius: 0.045}
+distances:
+  threshold: 0.015                 # m
+  influence: 0.10                  # m
+profile:
+  v_max: 0.15                      # 1/s
+  a_max: 0.3                       # 1/s^2
+cycle:
+  period: 0.001                    # s
+monitors:
+  goal_position_tolerance: 0.001
+  goal_orientation_tolerance: 0.01
+  stall_timeout: 3.0
+skin:                              # proximity cells on the forearm and the wrist (fig. 1b)
+  - {link: forearm_link, position: [-0.30, 0.0, 0.06], rpy: [0.0, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
+  - {link: wrist_1_link, position: [0.0, 0.0, 0.06], rpy: [0.0, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
+  - {link: wrist_3_link, position: [0.0, 0.06, 0.0], rpy: [-1.5707963, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
