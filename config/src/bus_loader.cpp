@@ -23,7 +23,9 @@ class Reader {
     if (!map.IsMap()) fail(map, where + " must be a map");
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      // A key written as a list, a map or null has no name (yaml-cpp would throw on as<string>).
+      if (!kv.first.IsScalar()) fail(kv.first, "a key in " + where + " must be a name, not a list, a map or null");
+      const std::string k = kv.first.Scalar();
       if (!seen.insert(k).second) fail(kv.first, "key '" + k + "' given twice in " + where);
       bool ok = false;
       for (const char* a : keys) ok = ok || k == a;

@@ -112,7 +112,7 @@ class Parser : public YamlReader {
                  std::vector<std::optional<std::pair<double, double>>>& out, std::vector<int>& lines) const {
     allowKeys(n, names, where);
     for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();  // a name: allowKeys checked it
       const std::size_t i = index(names, k);
       const auto v = numbers(kv.second, 2, where + "." + k);
       if (v[0] > v[1]) {
@@ -128,7 +128,7 @@ class Parser : public YamlReader {
                     std::vector<std::optional<double>>& out, std::vector<int>& lines) const {
     allowKeys(n, names, where);
     for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();  // a name: allowKeys checked it
       const std::size_t i = index(names, k);
       out[i] = number(kv.second, where + "." + k);
       lines[i] = lineOf(kv.second);

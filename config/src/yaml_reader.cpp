@@ -80,7 +80,10 @@ void YamlReader::allowKeys(const YAML::Node& map, const std::vector<std::string>
   if (!map.IsMap()) fail(map, where + " must be a map");
   std::map<std::string, int> seen;
   for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
+    // A key written as a list, a map or null ({[a]: 1}, {~: 1}) has no name: refused here,
+    // before anything converts it to a string (yaml-cpp would throw its own exception).
+    if (!kv.first.IsScalar()) fail(kv.first, "a key in " + where + " must be a name, not a list, a map or null");
+    const std::string k = kv.first.Scalar();
     bool ok = false;
     for (const auto& a : keys) ok = ok || a == k;
     if (!ok) fail(kv.first, "unknown key '" + k + "' in " + where + " (expected one of: " + join(keys) + ")");

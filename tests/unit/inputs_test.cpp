@@ -208,6 +208,19 @@ TEST(Plausibility, ScenarioObstacleRadiusAndFarPositionsAreRefused) {
 
 // ---- the file check ----------------------------------------------------------------------
 
+// ---- found by the loader fuzz targets (tests/fuzz/loaders.cmake) ---------------------------
+
+// A key written as a list, a map or null ({[a]: 1}, {~: 1}) reached kv.first.as<std::string>()
+// in allowKeys and escaped as YAML::TypedBadConversion instead of a ConfigError.
+TEST(Fuzzed, NonScalarKeysAreRefusedWithFileAndLine) {
+  const std::string b = busVariant("key_list.yaml", "  - name: arm_a", "  - [name]: arm_a");
+  EXPECT_REFUSED_AT_LINE(config::loadBusConfig(b), b, "must be a name");
+  const std::string t = taskVariant("key_null.yaml", "    radius: 0.04", "    radius: 0.04\n    ~: 1");
+  EXPECT_REFUSED_AT_LINE(config::loadTaskDescription(t), t, "must be a name");
+  const std::string s = write("scenario_key_list.yaml", "? [a]\n: 1\n");
+  EXPECT_REFUSED_AT_LINE(sim::loadScenario(s), s, "must be a name");
+}
+
 TEST(FileCheck, RefusesDirectoriesFifosDevicesAndLoopsWithoutBlocking) {
   const std::string fifo = (tmpDir() / "fifo").string();
   ::unlink(fifo.c_str());
