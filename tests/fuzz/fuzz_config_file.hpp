@@ -5,8 +5,13 @@
 // a symbolic link to each folder of the source tree's config/ (robots, models, tasks, ...)
 // and a folder `fuzz/`; every input is written to fuzz/input.yaml there, so the shipped
 // references resolve as they do from config/tasks/. The folder is removed at exit (the
-// links only, never what they point to).
+// links only, never what they point to). A process that crashes, times out or is killed
+// leaves its folder (no destructors run; nine were left by the first campaign), so each new
+// sandbox also removes the ramo_fuzz_<pid>_* folders of processes that are gone.
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +30,8 @@ class ConfigSandbox {
  public:
   ConfigSandbox() {
     namespace fs = std::filesystem;
-    std::string tmpl = (fs::temp_directory_path() / "ramo_fuzz_XXXXXX").string();
+    removeStale(fs::temp_directory_path());
+    std::string tmpl = (fs::temp_directory_path() / ("ramo_fuzz_" + std::to_string(::getpid()) + "_XXXXXX")).string();
     if (mkdtemp(tmpl.data()) == nullptr) std::abort();
     root_ = tmpl;
     for (const auto& e : fs::directory_iterator(RAMO_CONFIG_DIR)) {
@@ -51,6 +57,18 @@ class ConfigSandbox {
   }
 
  private:
+  // ramo_fuzz_<pid>_XXXXXX with a fuzz/ folder, of a pid that no longer exists.
+  static void removeStale(const std::filesystem::path& tmp) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(tmp, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("ramo_fuzz_", 0) != 0 || !fs::is_directory(e.path() / "fuzz", ec)) continue;
+      const long pid = std::strtol(n.c_str() + 10, nullptr, 10);
+      if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) fs::remove_all(e.path(), ec);
+    }
+  }
+
   std::filesystem::path root_;
   std::string input_;
 };
