@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <string>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -21,8 +22,16 @@ void runFile(const std::filesystem::path& p) {
 
 int main(int argc, char** argv) {
   std::size_t files = 0;
+  // -random=N: how many seeded random inputs (default 20000); the file-based loader targets
+  // write each input to a file and ask for fewer, to keep `make test` short.
+  long random_inputs = 20000;
   for (int i = 1; i < argc; ++i) {
-    const std::filesystem::path p(argv[i]);
+    const std::string arg = argv[i];
+    if (arg.rfind("-random=", 0) == 0) {
+      random_inputs = std::stol(arg.substr(8));
+      continue;
+    }
+    const std::filesystem::path p(arg);
     if (std::filesystem::is_directory(p)) {
       for (const auto& e : std::filesystem::directory_iterator(p)) {
         if (e.is_regular_file()) {
@@ -37,11 +46,11 @@ int main(int argc, char** argv) {
   }
   std::mt19937_64 rng(20261213);
   std::vector<std::uint8_t> buf;
-  for (int k = 0; k < 20000; ++k) {
+  for (long k = 0; k < random_inputs; ++k) {
     buf.resize(rng() % 512);
     for (auto& b : buf) b = static_cast<std::uint8_t>(rng());
     LLVMFuzzerTestOneInput(buf.data(), buf.size());
   }
-  std::printf("%zu corpus files and 20000 seeded random inputs ran\n", files);
+  std::printf("%zu corpus files and %ld seeded random inputs ran\n", files, random_inputs);
   return 0;
 }

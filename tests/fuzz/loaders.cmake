@@ -35,7 +35,9 @@ foreach(_t IN LISTS _ramo_loader_fuzz_targets)
              -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${_t}_ ${_work} ${_seed})
   else()
     add_executable(fuzz_${_t} ${_src} ${CMAKE_CURRENT_LIST_DIR}/fuzz_corpus_main.cpp)
-    add_test(NAME fuzz_${_t} COMMAND fuzz_${_t} ${_seed})
+    # Random bytes rarely get past the YAML/JSON parser, and each input is a file write:
+    # 2000 of them (the libFuzzer preset does the real search).
+    add_test(NAME fuzz_${_t} COMMAND fuzz_${_t} -random=2000 ${_seed})
   endif()
   target_link_libraries(fuzz_${_t} PRIVATE ${_ramo_loader_fuzz_libs_${_t}} ramo::options)
   target_include_directories(fuzz_${_t} PRIVATE ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR}/host-sim/cli)
