@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <string>
 #include <thread>
@@ -65,18 +67,36 @@ TEST(AllocGuard, HookSelfTestPasses) { EXPECT_TRUE(ramo::alloc_count::hookWorks(
 // A guard counts its own thread only: another thread's allocations, made while the guard is
 // alive, are not in it (bench counts the bench thread, not the perception hand-off).
 TEST(AllocGuard, OtherThreadsAreNotCounted) {
-  std::atomic<int> stage{0};
-  std::thread t([&stage] {
-    while (stage.load() == 0) std::this_thread::yield();
+  // A mutex and a condition variable, not spinning on an atomic: under qemu-user (the
+  // aarch64 suite) a yield loop on both threads livelocked for minutes. Neither allocates.
+  std::mutex m;
+  std::condition_variable cv;
+  int stage = 0;
+  std::thread t([&] {
+    {
+      std::unique_lock<std::mutex> lock(m);
+      cv.wait(lock, [&] { return stage == 1; });
+    }
     auto p = std::make_unique<std::vector<double>>(100);
     (*p)[0] = 1.0;
-    stage.store(2);
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      stage = 2;
+    }
+    cv.notify_all();
   });
   long seen = -1;
   {
     ramo::test::AllocGuard g;
-    stage.store(1);
-    while (stage.load() != 2) std::this_thread::yield();
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      stage = 1;
+    }
+    cv.notify_all();
+    {
+      std::unique_lock<std::mutex> lock(m);
+      cv.wait(lock, [&] { return stage == 2; });
+    }
     seen = g.allocations();
   }
   t.join();
