@@ -104,6 +104,36 @@ TEST(Sim, TwoRunsAreByteIdentical) {
   EXPECT_EQ(r1.cycles, r2.cycles);
 }
 
+TEST(Sim, AnOutputFolderNeverMixesTwoRuns) {
+  namespace fs = std::filesystem;
+  SimOptions o;
+  o.out_dir = outDir("mix");
+  fs::create_directories(o.out_dir);
+  // A previous run's recorded session and a report beside it.
+  for (const char* f : {"session.yaml", "golden.txt.gz", "session-task.yaml", "report.html"}) {
+    std::ofstream(o.out_dir + "/" + f) << "old run\n";
+  }
+  std::ofstream(o.out_dir + "/notes.txt") << "the user's own file\n";
+  Scenario sc = loadScenario(src("config/scenarios/E_drive_fault.yaml"));
+  static_cast<void>(runScenario(sc, o));  // without --record
+  EXPECT_FALSE(fs::exists(o.out_dir + "/session.yaml"));
+  EXPECT_FALSE(fs::exists(o.out_dir + "/golden.txt.gz"));
+  EXPECT_FALSE(fs::exists(o.out_dir + "/session-task.yaml"));
+  EXPECT_NE(slurp(o.out_dir + "/report.html"), "old run\n");
+  EXPECT_TRUE(fs::exists(o.out_dir + "/signals.csv"));
+  EXPECT_TRUE(fs::exists(o.out_dir + "/notes.txt"));  // not an output: left alone
+  // A run that fails after it has begun its files (a recording with a bus_off fault is
+  // refused once bus.log is open) leaves none of them.
+  sc.faults.front().kind = FaultKind::kBusOff;
+  sc.faults.front().bus = "can1";
+  o.record = true;
+  EXPECT_THROW(static_cast<void>(runScenario(sc, o)), config::ConfigError);
+  for (const char* f : {"signals.csv", "bus.log", "metrics.json", "report.html", "session.yaml"}) {
+    EXPECT_FALSE(fs::exists(o.out_dir + "/" + f)) << f;
+  }
+  EXPECT_TRUE(fs::exists(o.out_dir + "/notes.txt"));
+}
+
 TEST(Sim, SkinFramesFromThePlantReachTheController) {
   // Scenario B: the hand approaches the forearm's cell; the plant measures it, sends skin
   // frames on the skin bus (can3) and the firmware's SkinDecoder hands them to the controller.
