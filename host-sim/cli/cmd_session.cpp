@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/file_check.hpp"
-#include "ramo/hal/candump.hpp"
+#include "ramo/hal/candump_replay_bus.hpp"
 #include "ramo/plant/session_replay.hpp"
 
 namespace ramo::cli {
@@ -154,29 +154,16 @@ int runInfo(const SessionCliOptions& o) {
   // Validated as the replay reads it: every non-blank line a candump frame.
   const std::string log_path = (fs::path(m.dir) / m.bus_log).string();
   const std::string log = firmware::readFileMaybeGzip(log_path);
-  std::size_t frames = 0, line_no = 0, bad = 0, first_bad = 0;
-  hal::CandumpParseResult first_error = hal::CandumpParseResult::kOk;
-  hal::CandumpRecord rec;
-  for (std::size_t pos = 0; pos < log.size();) {
-    const std::size_t nl = log.find('\n', pos);
-    const std::size_t end = nl == std::string::npos ? log.size() : nl;
-    ++line_no;
-    const hal::CandumpParseResult pr = hal::parseCandumpLine(std::string_view(log).substr(pos, end - pos), rec);
-    if (pr == hal::CandumpParseResult::kOk) {
-      ++frames;
-    } else if (pr != hal::CandumpParseResult::kBlank && bad++ == 0) {
-      first_bad = line_no;
-      first_error = pr;
-    }
-    pos = end + 1;
+  const hal::CandumpReplayBus parsed(log);  // the replay's own parser, every interface
+  if (!parsed.issues().empty()) {
+    const hal::CandumpIssue& first = parsed.issues().front();
+    throw config::ConfigError(log_path, static_cast<int>(first.line),
+                              std::string("bus log: ") + hal::toString(first.result) + " (" +
+                                  std::to_string(parsed.malformedLines()) + " of " + std::to_string(parsed.linesRead()) +
+                                  " lines malformed): not a candump -l log");
   }
-  if (bad != 0) {
-    throw config::ConfigError(log_path, static_cast<int>(first_bad),
-                              std::string("bus log: ") + hal::toString(first_error) + " (" + std::to_string(bad) + " of " +
-                                  std::to_string(line_no) + " lines malformed): not a candump -l log");
-  }
-  if (frames == 0) throw config::ConfigError(log_path, 0, "bus log: no frame");
-  const std::size_t lines = frames;
+  if (parsed.size() == 0) throw config::ConfigError(log_path, 0, "bus log: no frame");
+  const std::size_t lines = parsed.size();
   // The task and bus it names load as the replay would load them.
   const std::size_t dofs = firmware::sessionToolDofs(m);
   const config::BusConfig bus = config::loadAndCheckBusConfig(m.bus_file);

@@ -939,25 +939,26 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
 }  // namespace
 
 namespace {
+// The run's output set (kOutputFiles and the session files) removed; throws when a file of it
+// cannot be removed, since the new run would then mix with it.
 void removeOutputs(const std::string& dir) {
   if (dir.empty()) return;
-  for (const char* name : kOutputFiles) {
-    std::error_code ec;  // absent is fine; a file that cannot be removed shows up below
-    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+  std::vector<const char*> names(std::begin(kOutputFiles), std::end(kOutputFiles));
+  names.insert(names.end(), std::begin(firmware::kSessionFiles), std::end(firmware::kSessionFiles));
+  for (const char* name : names) {
+    const std::filesystem::path f = std::filesystem::path(dir) / name;
+    std::error_code ec;
+    std::filesystem::remove(f, ec);
+    if (std::filesystem::exists(f, ec)) {
+      throw config::ConfigError(f.string(), 0, "cannot remove the previous run's output (the new run would mix with it)");
+    }
   }
-  firmware::removeSessionFiles(dir);
 }
 }  // namespace
 
 SimResult runScenario(const Scenario& scenario, const SimOptions& options) {
   SimResult r;
   removeOutputs(options.out_dir);
-  for (const char* name : kOutputFiles) {
-    if (std::error_code ec; !options.out_dir.empty() && std::filesystem::exists(std::filesystem::path(options.out_dir) / name, ec)) {
-      throw config::ConfigError((std::filesystem::path(options.out_dir) / name).string(), 0,
-                                "cannot remove the previous run's output (the new run would mix with it)");
-    }
-  }
   try {
     if (scenario.deployment == Deployment::kSuction) {
       runDeployment<SuctionDims>(scenario, options, r);
@@ -965,7 +966,10 @@ SimResult runScenario(const Scenario& scenario, const SimOptions& options) {
       runDeployment<GripperDims>(scenario, options, r);
     }
   } catch (...) {
-    removeOutputs(options.out_dir);
+    try {
+      removeOutputs(options.out_dir);
+    } catch (const config::ConfigError&) {  // the run's own error is the one to report
+    }
     throw;
   }
   return r;
