@@ -22,7 +22,11 @@ obstacles:
     path:
       - {t: 0.0, position: [0.52, 0.0, 0.25]}   # in front of the grasp point on the cylinder
       - {t: 10.0, position: [0.52, 0.0, 0.25]}
-      - {t: 11.0, position: [0.52, 0.35, 0.45]}  # then it leaves
+      - {t: 13.0, position: [0.52, 0.35, 0.45]}  # then it leaves, at 0.13 m/s (0.40 m in 3 s)
+      # The exit speed is within the obstacle speeds the controller is specified for (A:
+      # 5-15 cm/s). A blocker that leaves at 0.4 m/s or faster towards a tool waiting d_th = 3 cm
+      # beside it crosses the margin in < 75 ms, about two frames of the 30 Hz cloud, before its
+      # motion is seen: no controller avoids that (docs/controller.md, "Why D's fast exits touch").
 sensors:
   cloud: {rate: 30, points_per_m2: 6000, noise: 0.001, seed: 11}
   object_pose: {rate: 30, position_noise: 0.0001, seed: 12}

@@ -1,9 +1,9 @@
-# Use case A's grasp with the cylinder pushed 7.7 cm towards the robot (and turned) during
-# the approach: C_object_moves run 44 (docs/controller.md, "Why C still fails"). The path
-# moves with the object and now needs the wrist centre inside the UR10e's shoulder-singular
-# cylinder: the arm is pulled onto the singularity, the stall monitor holds the approach,
-# and the supervisor names the cause; blocked_timeout turns it into a safe stop
-# (tests/unit/sim.cmake).
+# Use case A's grasp with the cylinder pushed 5.8 cm towards the robot and turned by -0.385 rad
+# early in the approach (2.6 s): C_object_moves run 88, one of the five misses left after the
+# orientation yields at the singularity (docs/controller.md, "Orientation yields at a
+# singularity"). The remaining path needs the wrist centre inside the UR10e's shoulder-
+# singular cylinder even with the tool tilted: the stall monitor holds the approach, the
+# supervisor names the cause, and blocked_timeout turns it into a safe stop (tests/unit/sim.cmake).
 name: sim_blocked_singularity
 task: ../../config/tasks/gripper_cylinder.yaml
 bus: ../../config/buses/ur10e_3bus.yaml
@@ -18,7 +18,7 @@ plant:
   drive_lag: 0.003
 object:
   moves:
-    - {t: 4.70, duration: 0.51, pose: {position: [0.5511, -0.0212, 0.15], rpy: [0.0, 0.0, -0.333]}}
+    - {t: 2.613, duration: 0.684, pose: {position: [0.5778, 0.0338, 0.15], rpy: [0.0, 0.0, -0.385]}}
 scene:
   boxes:
     - {name: table, size: [0.6, 0.8, 0.05], position: [0.75, 0.0, 0.125]}

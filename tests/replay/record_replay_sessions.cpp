@@ -25,6 +25,12 @@ int main(int argc, char** argv) {
   }
   const std::string src = RAMO_SOURCE_DIR;
   const std::string root = argc == 2 ? argv[1] : src + "/tests/data/replay";
+  // 2 Hz keeps the perception files small; the sessions are replay fixtures (bit-exact
+  // commands), not safety runs. At 2 Hz scenario A's obstacle (12-15 cm/s) moves 6-7 cm
+  // between frames, more than the margin, and the tool touches it (-4.9 cm since session 8;
+  // 5 Hz -1.3 mm, 10 Hz -12 mm, 15 Hz +8.7 mm, the shipped 30 Hz +22 mm): the recorder
+  // prints the unmet expectation and exits 1. Nothing monitors the cloud's age today
+  // (perception_max_age covers the object pose only): issue 18's work.
   constexpr double kCloudRateHz = 2.0;
   const char* scenarios[] = {"A_gripper_cylinder_obstacle", "B_suction_bin", "E_drive_fault"};
   int rc = 0;
@@ -44,6 +50,7 @@ int main(int argc, char** argv) {
       for (const auto& e : fs::directory_iterator(dir)) bytes += e.file_size();
       std::printf("%s: %llu cycles, %s, expected outcome %s, %.0f kB\n", dir.c_str(), static_cast<unsigned long long>(r.cycles),
                   r.final_state.c_str(), r.expected_met ? "met" : "NOT met", static_cast<double>(bytes) / 1024.0);
+      for (const std::string& u : r.unmet) std::printf("  not met: %s\n", u.c_str());
       if (!r.expected_met) rc = 1;
     } catch (const ramo::config::ConfigError& e) {
       std::fprintf(stderr, "ramo_record_replay_sessions: %s\n", e.what());

@@ -23,10 +23,14 @@ if(RAMO_BUILD_TOOLS AND NOT RAMO_SANITIZED)
   add_test(NAME cli_sim_blocked_timeout COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_blocked_timeout.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/blocked_timeout --quiet)
   set_tests_properties(cli_sim_blocked_timeout PROPERTIES LABELS "unit;sim")
-  # C_object_moves run 44: the object pushed towards the robot puts the path beyond the
-  # UR10e's shoulder singularity; held as "blocked: arm at a singularity", then stopped
-  # (expected.hold_reason, docs/controller.md "Why C still fails").
+  # C_object_moves run 88: the object pushed towards the robot puts the path beyond the
+  # UR10e's shoulder singularity even with the tool tilted; held as "blocked: arm at a
+  # singularity", then stopped (expected.hold_reason, docs/controller.md "Orientation yields
+  # at a singularity"). Run 44 was held so until the orientation yielded; now it is reached.
   add_test(NAME cli_sim_blocked_singularity COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_blocked_singularity.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/blocked_singularity --quiet)
   set_tests_properties(cli_sim_blocked_singularity PROPERTIES LABELS "unit;sim")
+  add_test(NAME cli_sim_singularity_yields COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_singularity_yields.yaml
+           --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/singularity_yields --quiet)
+  set_tests_properties(cli_sim_singularity_yields PROPERTIES LABELS "unit;sim")
 endif()

@@ -404,7 +404,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     for (const char* c : {"tool_x", "tool_y", "tool_z", "f_lm_x", "f_lm_y", "f_lm_z", "goal_position_error",
                           "goal_orientation_error", "min_tool_distance", "min_traj_distance", "min_skin_distance",
                           "clearance", "qp_status", "qp_iterations", "state", "tracking_error", "sigma_min",
-                          "damping", "obstacle_rate", "stalled"}) {
+                          "damping", "obstacle_rate", "stalled", "tracking_rotation"}) {
       csv.str(c);
     }
     csv.endLine();
@@ -618,6 +618,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       csv.num(out.damping);
       csv.num(out.obstacle_rate);
       csv.integer(out.stalled ? 1 : 0);
+      csv.num(out.tracking_rotation);
       csv.endLine();
     }
     // Report data.

@@ -74,6 +74,10 @@ struct ConstraintGains {
   /// Singularity robustness: damping on qdot, weight w6 * lambda^2 with
   /// lambda^2 = damping_max^2 (1 - (sigma_min / damping_zone)^2) below damping_zone.
   double damping_max = 0.04, damping_zone = 0.04;
+  /// In the same zone the orientation follow rows yield to the position: their weight is
+  /// w6 (orientation_floor + (1 - orientation_floor)(sigma_min / damping_zone)^2); 1 turns
+  /// this off (a measured choice, docs/controller.md "Orientation yields at a singularity").
+  double orientation_floor = 0.01;
 };
 
 /// One proximity cell of the skin: a frame on a chain body whose +z axis is the sensing
@@ -191,6 +195,7 @@ struct ControllerOutputs {
   double goal_position_error = 0.0;     ///< |p_tool - p_G|, m
   double goal_orientation_error = 0.0;  ///< angle of R_tool R_G^T, rad
   double tracking_error = 0.0;          ///< |p_tool - p_f|, m
+  double tracking_rotation = 0.0;       ///< |log(R_tool R_f^T)|, rad: the orientation's lag behind f(s)
   double min_tool_distance = std::numeric_limits<double>::infinity();  ///< m, over rows kept
   double min_traj_distance = std::numeric_limits<double>::infinity();  ///< m
   double min_skin_distance = std::numeric_limits<double>::infinity();  ///< m, valid cells
@@ -342,7 +347,7 @@ class Controller {
   void evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const;
   void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
   double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
-  void addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& out);
+  void addDamping(double sigma, Outputs& out);
   void updateStallMonitor(double v_s, Outputs& out);
   void trackObject(const Inputs& in);
   /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.

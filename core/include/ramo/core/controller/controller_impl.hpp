@@ -276,16 +276,12 @@ double Controller<D>::trackSphere(int sphere, const Inputs& in, const collision:
 }
 
 template <class D>
-void Controller<D>::addDamping(const typename Chain<kJ>::Jacobian& Jt, Outputs& out) {
+void Controller<D>::addDamping(double sigma, Outputs& out) {
   // Damped least squares in the QP (Nakamura / Chiaverini): near a singularity of the task
   // Jacobian the follow rows would ask for unbounded joint speeds in the lost direction; a
   // weight w6 lambda^2 on every qdot_j bounds them (the tool then lags in that direction
   // instead of the joints swinging at their acceleration limits).
   const ConstraintGains& g = config_.gains;
-  const int last = std::min(6, kJ) - 1;
-  const Eigen::JacobiSVD<typename Chain<kJ>::Jacobian> svd(Jt);
-  const double sigma = svd.singularValues()[last];
-  out.sigma_min = sigma;
   double lambda2 = 0.0;
   if (sigma < g.damping_zone) {
     const double r = sigma / g.damping_zone;
@@ -557,6 +553,8 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   // 6: task frame follows f(s, chi_traj): position (eq. 19) and orientation (eq. 20).
   typename Chain<kJ>::Jacobian Jt;
   toolJacobian(kin_, chain_, Jt);
+  const double sigma = Eigen::JacobiSVD<typename Chain<kJ>::Jacobian>(Jt).singularValues()[std::min(6, kJ) - 1];
+  out.sigma_min = sigma;
   {
     const Vec3 e6 = kin_.tool.p - here_.position.p;
     const Vec3 de6_dt = -frameVelocity(here_.position.p, in.object);
@@ -575,16 +573,24 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const Eigen::Matrix<double, 3, kAm> Jam = dd.d_omega_f * here_.orientation.d_target * goal_.dw_dchi;
     // The goal orientation turns with the object: d(delta)/dt = d_omega_f d_target w_obj.
     const Vec3 ddelta_dt = dd.d_omega_f * (here_.orientation.d_target * object_w_);
+    // Near a singularity the orientation yields to the position (docs/controller.md,
+    // "Orientation yields at a singularity"): the 6-D path cannot be followed there, the
+    // position is what the demonstrations and the bends around obstacles define, while the
+    // orientation en route is only an interpolation R_0 -> R_G. Inside the damping zone the
+    // weight falls as w6 (f + (1 - f)(sigma / zone)^2), f = orientation_floor; outside it,
+    // and so at a goal away from the singular set, it is w6.
+    const double r = std::min(1.0, sigma / g.damping_zone);
+    const double w_orientation = g.w6 * (g.orientation_floor + (1.0 - g.orientation_floor) * r * r);
     for (int a = 0; a < 3; ++a) {
       row.setZero();
       row.template head<kJ>() = Jq.row(a);
       row[kJ + kIdxS] = Js[a];
       row.template segment<kAm>(kJ + kIdxAm) = Jam.row(a);
-      status(b.addSoftEquality(row, -g.k6 * delta[a] - ddelta_dt[a], g.w6), out);
+      status(b.addSoftEquality(row, -g.k6 * delta[a] - ddelta_dt[a], w_orientation), out);
       logRow(RowFamily::kFollowOrientation, delta[a], g.k6, row);
     }
   }
-  addDamping(Jt, out);
+  addDamping(sigma, out);
 
   std::int64_t build_before = 0;
   lap(build_before);
@@ -715,6 +721,7 @@ void Controller<D>::fillOutputs(const Inputs& in, Outputs& out) {
   out.goal_position_error = (kin_.tool.p - goal_.p).norm();
   out.goal_orientation_error = so3::log(kin_.tool.R * goal_.R.transpose()).norm();
   out.tracking_error = (kin_.tool.p - here_.position.p).norm();
+  out.tracking_rotation = so3::log(kin_.tool.R * here_.orientation.R.transpose()).norm();
   const double s = chi_[kIdxS];
   out.goal_reached = s >= 1.0 - 1e-9 && out.goal_position_error <= config_.goal_position_tol &&
                      out.goal_orientation_error <= config_.goal_orientation_tol;
