@@ -1,7 +1,7 @@
 # The two set-up commands of the README:
 #   make sim    install what is missing, build, run the main job
 #   make test   install what is missing, build and run every test (host release,
-#               allocation-check, ASan+UBSan and the aarch64 cross build under qemu)
+#               ASan+UBSan with the allocation check, and the aarch64 cross build under qemu)
 JOBS ?= $(shell nproc)
 CTEST_JOBS ?= $(JOBS)
 # Each stage prints its wall-clock start and end, so a CI log shows where the time goes.
@@ -20,7 +20,11 @@ build: deps
 sim: build
 	scripts/main-job.sh build/release
 
-test: deps test-release test-alloc test-asan test-aarch64
+# The allocation tests run in three of them: release and aarch64 count every malloc of the
+# cycle (ramo::alloc_count), asan counts through ASan's hook with RAMO_ALLOC_CHECK on (Eigen's
+# no-malloc assert and core's asserts live), which is all the separate alloc preset added; it
+# is not a stage of its own any more (one whole build less), `make test-alloc` still runs it.
+test: deps test-release test-asan test-aarch64
 	@echo "make test: all suites passed"
 
 test-release: build

@@ -61,9 +61,10 @@
 // around each cycle() on the bench thread only. Linking it gives every `ramo` subcommand the
 // counting malloc/operator new, inert (one relaxed atomic load per allocation) until a Scope
 // exists, i.e. until bench's timed cycles; alloc_count.cpp says why no other split. Before a
-// run, alloc_count::hookWorks() checks that C and C++ allocations are seen. Sanitizers own
-// malloc themselves: there the count is not available and the bench says so
-// (tests/alloc/session_replay_alloc_test.cpp is the proof that does not depend on this hook).
+// run, alloc_count::hookWorks() checks that C and C++ allocations are seen. Under ASan the
+// count comes from the sanitizer's malloc hook; under TSan it is not available and the bench
+// says so (tests/alloc/session_replay_alloc_test.cpp is the proof that does not depend on
+// this bench).
 
 namespace ramo::cli {
 namespace {

@@ -1,7 +1,9 @@
 # The allocation guard (alloc_guard.hpp: ramo::alloc_count plus Eigen's malloc assert in the
-# alloc-check build) replaces malloc/operator new; sanitizers own those, so the allocation
-# tests are not built there. Each area adds its tests in a fragment (*.cmake).
-if(NOT RAMO_SANITIZED)
+# alloc-check build) counts through its own malloc/operator new, or through ASan's malloc hook
+# under ASan (the asan preset runs these tests with RAMO_ALLOC_CHECK: the count, Eigen's
+# assert and the asserts of core live). TSan owns malloc without such a count: not built
+# there. Each area adds its tests in a fragment (*.cmake).
+if(NOT RAMO_SANITIZED OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   add_library(ramo_alloc_guard INTERFACE)
   target_include_directories(ramo_alloc_guard INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(ramo_alloc_guard INTERFACE ramo::alloc_count Eigen3::Eigen)

@@ -3,8 +3,9 @@
 /// variants and every operator new) made by the current thread while an AllocGuard is alive.
 /// The counting is ramo::alloc_count (host-sim/alloc_count), linked through
 /// `ramo_alloc_guard`, which replaces the allocator entry points of the test executable; in
-/// the alloc-check build the outermost guard also makes Eigen assert on any heap use. Not
-/// usable with ASan (which owns malloc itself), so sanitizer builds skip the allocation tests.
+/// the alloc-check build (RAMO_ALLOC_CHECK: the asan and alloc presets) the outermost guard
+/// also makes Eigen assert on any heap use. Under ASan, which owns malloc itself, the count
+/// comes from the sanitizer's malloc hook (alloc_count.cpp); TSan builds skip these tests.
 
 #include <cstddef>
 

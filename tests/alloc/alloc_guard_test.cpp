@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <mutex>
@@ -37,12 +38,25 @@ TEST(AllocGuard, CountsMallocAndVectorGrowth) {
 }
 
 #if !defined(RAMO_ALLOC_CHECK)
-// In the alloc-check build Eigen would assert instead (that is its own proof).
+// In the alloc-check build Eigen asserts instead (the next test).
 TEST(AllocGuard, CountsEigenDynamicMatrix) {
   ramo::test::AllocGuard g;
   Eigen::MatrixXd m = Eigen::MatrixXd::Identity(7, 7);
   EXPECT_GE(g.allocations(), 1);
   EXPECT_DOUBLE_EQ(m.trace(), 7.0);
+}
+#else
+// The alloc-check build (asan and alloc presets): inside a guard Eigen's own check aborts on
+// a heap matrix, so that proof is live there (it needs EIGEN_RUNTIME_NO_MALLOC and asserts).
+TEST(AllocGuardDeathTest, EigenAssertsOnHeapMatrix) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+      {
+        ramo::test::AllocGuard g;
+        Eigen::MatrixXd m = Eigen::MatrixXd::Identity(7, 7);
+        std::printf("%f\n", m.trace());
+      },
+      "heap allocation is forbidden");
 }
 #endif
 

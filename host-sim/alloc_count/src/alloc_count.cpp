@@ -18,6 +18,17 @@
 #include <new>
 #include <vector>
 
+// Three builds: the replaced entry points below (RAMO_ALLOC_COUNT_HOOK); under ASan, whose
+// allocator owns malloc, its malloc hook instead (RAMO_ALLOC_COUNT_ASAN: the sanitizer calls
+// it for every allocation its allocator serves, malloc to aligned operator new, so the asan
+// preset runs the allocation tests with the same count); under TSan no count.
+#if defined(__SANITIZE_ADDRESS__)
+#define RAMO_ALLOC_COUNT_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RAMO_ALLOC_COUNT_ASAN 1
+#endif
+#endif
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define RAMO_ALLOC_COUNT_HOOK 0
 #elif defined(__has_feature)
@@ -28,6 +39,9 @@
 #ifndef RAMO_ALLOC_COUNT_HOOK
 #define RAMO_ALLOC_COUNT_HOOK 1
 #endif
+#ifndef RAMO_ALLOC_COUNT_ASAN
+#define RAMO_ALLOC_COUNT_ASAN 0
+#endif
 
 namespace {
 std::atomic<int> g_live_scopes{0};  // Scopes alive in the process, all threads
@@ -35,7 +49,7 @@ thread_local int t_depth = 0;       // Scopes alive on this thread
 thread_local long t_count = 0;      // allocations of this thread while t_depth > 0
 thread_local std::size_t t_bytes = 0;
 
-#if RAMO_ALLOC_COUNT_HOOK
+#if RAMO_ALLOC_COUNT_HOOK || RAMO_ALLOC_COUNT_ASAN
 inline void note(std::size_t n) {
   // A thread sees its own increments of g_live_scopes in program order, so relaxed is enough
   // for the thread that owns a Scope; another thread's Scope only makes it read t_depth.
@@ -44,6 +58,16 @@ inline void note(std::size_t n) {
   ++t_count;
   t_bytes += n;
 }
+#endif
+
+#if RAMO_ALLOC_COUNT_ASAN
+// The sanitizer interface (sanitizer/allocator_interface.h, not shipped with GCC's headers).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+void onAsanMalloc(const volatile void*, std::size_t n) { note(n); }
+void onAsanFree(const volatile void*) {}
+// Installed before the first Scope counts (the sanitizer takes up to 5 hooks; this is one).
+bool installAsanHook() { return __sanitizer_install_malloc_and_free_hooks(onAsanMalloc, onAsanFree) != 0; }
 #endif
 }  // namespace
 
@@ -127,6 +151,10 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { free(p
 namespace ramo::alloc_count {
 
 Scope::Scope() : start_count_(t_count), start_bytes_(t_bytes), outermost_(t_depth == 0) {
+#if RAMO_ALLOC_COUNT_ASAN
+  static const bool installed = installAsanHook();  // a guarded static: allocates nothing
+  (void)installed;
+#endif
   ++t_depth;
   g_live_scopes.fetch_add(1, std::memory_order_relaxed);
 }
@@ -140,7 +168,7 @@ long Scope::allocations() const { return t_count - start_count_; }
 std::size_t Scope::bytes() const { return t_bytes - start_bytes_; }
 
 bool hookWorks() {
-#if RAMO_ALLOC_COUNT_HOOK
+#if RAMO_ALLOC_COUNT_HOOK || RAMO_ALLOC_COUNT_ASAN
   static void* volatile sink = nullptr;  // the pointers escape: no new/delete elision
   long seen = 0;
   {

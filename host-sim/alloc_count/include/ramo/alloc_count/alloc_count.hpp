@@ -11,7 +11,9 @@
 /// threads with a live Scope count, and only their own allocations.
 ///
 /// Sanitizer builds (ASan, TSan own malloc themselves) compile the library without the
-/// replacements: a Scope counts nothing there and hookWorks() is false.
+/// replacements. Under ASan a Scope counts through the sanitizer's malloc hook instead
+/// (__sanitizer_install_malloc_and_free_hooks: every allocation ASan's allocator serves, the
+/// same calls as above); under TSan a Scope counts nothing and hookWorks() is false.
 ///
 /// Never linked into ramo-firmware (tests/contract/firmware_symbols.cmake checks it).
 
