@@ -21,7 +21,15 @@ if(NOT TARGET yaml-cpp)
                       "libyaml-cpp-dev), or configure with the config loaders off")
 endif()
 
-file(GLOB_RECURSE RAMO_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(RAMO_CONFIG_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/bus_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/file_check.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/model_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pcd_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/task_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/task_manifold_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/urdf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_reader.cpp)
 add_library(ramo_config ${RAMO_CONFIG_SOURCES})
 add_library(ramo::config ALIAS ramo_config)
 target_include_directories(ramo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)

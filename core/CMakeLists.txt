@@ -1,6 +1,26 @@
 # ramo::core — all real-time computation (Eigen, libccd only; no OS, HAL or config headers).
-# Every .cpp under src/ belongs to the core (one folder per area: qp/, trajectory/, ...).
-file(GLOB_RECURSE RAMO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Sources listed (issue 20, as CMake's documentation recommends over a glob): a new .cpp is
+# added here. One folder per area: qp/, trajectory/, ...
+set(RAMO_CORE_SOURCES
+  src/chain.cpp
+  src/collision/cloud_index.cpp
+  src/collision/convex.cpp
+  src/controller/controller_gripper.cpp
+  src/controller/controller_status.cpp
+  src/controller/controller_suction.cpp
+  src/controller/controller_suction7.cpp
+  src/controller/faults.cpp
+  src/manifold/manifold.cpp
+  src/manifold/normal_frame.cpp
+  src/manifold/surfaces.cpp
+  src/qp/qp_builder.cpp
+  src/qp/qp_solver_40.cpp
+  src/qp/qp_solver_64.cpp
+  src/qp/qp_solver_8.cpp
+  src/qp/qp_status.cpp
+  src/trajectory/instantiations.cpp
+  src/trajectory/orientation_profile.cpp)
+list(TRANSFORM RAMO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 # Controller<Suction7Dims> (the 7-joint deployment) is the costliest file of the build (~75 s
 # of CPU) and no test, CLI or firmware steps it. The release preset builds it (so it stays
 # compiled with -Werror in CI); the alloc, asan and aarch64 test presets leave it out. A

@@ -2,7 +2,15 @@
 # plant and the session replay live in host-sim/plant (ramo::plant), not here.
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # recorded sessions are gzip files (session.hpp)
-file(GLOB RAMO_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(RAMO_FIRMWARE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/application.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/clock.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cycle_stats.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/perception_udp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/rt_setup.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/session_record.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/signals.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/supervisor.cpp)
 add_library(ramo_firmware ${RAMO_FIRMWARE_SOURCES})
 add_library(ramo::firmware ALIAS ramo_firmware)
 target_include_directories(ramo_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,7 +6,19 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(report)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake)
 
-file(GLOB RAMO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+set(RAMO_CLI_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_bench.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_campaign.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_cloud.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_fk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_learn.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_manifold.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_qp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_replay.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_session.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_sim.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/qp_json.cpp)
 add_executable(ramo ${RAMO_CLI_SOURCES})
 target_link_libraries(ramo PRIVATE ramo::core ramo::config ramo::sim ramo::report CLI11::CLI11 nlohmann_json::nlohmann_json ramo::options)
 if(TARGET ramo_hal)

@@ -1,5 +1,7 @@
 # ramo::learn — offline PPCA fit of demonstrations (allocates; not on the real-time path).
-file(GLOB_RECURSE RAMO_LEARN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(RAMO_LEARN_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/demonstration.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ppca.cpp)
 if(RAMO_LEARN_SOURCES)
   add_library(ramo_learn ${RAMO_LEARN_SOURCES})
   add_library(ramo::learn ALIAS ramo_learn)

@@ -4,7 +4,9 @@
 # the aarch64 cross build, whose replay tests run under qemu), never linked into
 # ramo-firmware (tests/contract/firmware_symbols.cmake checks its symbols).
 find_package(ZLIB REQUIRED)
-file(GLOB RAMO_PLANT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(RAMO_PLANT_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/session_replay.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim_plant.cpp)
 add_library(ramo_plant ${RAMO_PLANT_SOURCES})
 add_library(ramo::plant ALIAS ramo_plant)
 target_include_directories(ramo_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,12 @@
 # ramo_sim — the host simulator library (issue 10): scenarios, the simulated plant and
 # sensors around ramo::firmware::Application, outputs (docs/scenario-format.md).
-file(GLOB RAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/src/*.cpp)
+set(RAMO_SIM_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/src/campaign.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/campaign_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/campaign_summary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/scenario.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/simulator.cpp)
 add_library(ramo_sim ${RAMO_SIM_SOURCES})
 add_library(ramo::sim ALIAS ramo_sim)
 target_include_directories(ramo_sim PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)

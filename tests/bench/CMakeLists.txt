@@ -1,4 +1,4 @@
-# Google Benchmark targets (not tests: speed lives here). Fragments per area (*.cmake).
+# Google Benchmark targets (not tests: speed lives here). Fragments per area (*.cmake, listed below).
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -17,7 +17,6 @@ function(ramo_add_benchmark name)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(_f IN LISTS _ramo_fragments)
-  include(${_f})
+foreach(_f collision controller controller_adversarial foundation hal manifold qp trajectory)  # the fragments (*.cmake), listed
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${_f}.cmake)
 endforeach()

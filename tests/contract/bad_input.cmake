@@ -6,6 +6,6 @@ if(TARGET ramo AND TARGET ramo-firmware AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME contract_bad_input
     COMMAND ${CMAKE_COMMAND} -DRAMO=$<TARGET_FILE:ramo> -DFIRMWARE=$<TARGET_FILE:ramo-firmware>
             -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
-            -P ${CMAKE_CURRENT_LIST_DIR}/bad_input_check.cmake.script)
+            -P ${PROJECT_SOURCE_DIR}/tests/support/bad_input_check.cmake)
   set_tests_properties(contract_bad_input PROPERTIES LABELS contract TIMEOUT 600)
 endif()

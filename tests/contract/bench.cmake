@@ -9,7 +9,7 @@
 # Under sanitizers the timed part is cut to 3 000 cycles.
 if(TARGET ramo)
   set(_bench_out ${CMAKE_CURRENT_BINARY_DIR}/bench)
-  set(_bench_check ${CMAKE_CURRENT_LIST_DIR}/bench_check.cmake.script)
+  set(_bench_check ${PROJECT_SOURCE_DIR}/tests/support/bench_check.cmake)
   if(RAMO_SANITIZED)
     set(_bench_len "--cycles|3000")
     set(_bench_timeout 600)

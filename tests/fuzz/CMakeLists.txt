@@ -1,8 +1,7 @@
 # tests/fuzz
 
-# Each area adds its tests in its own fragment here (e.g. qp.cmake), so areas never edit
-# the same file.
-file(GLOB _ramo_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(_f IN LISTS _ramo_fragments)
-  include(${_f})
+# Each area adds its tests in its own fragment (e.g. qp.cmake), listed below (no glob: a new
+# fragment is added to the list).
+foreach(_f collision hal loaders)  # the fragments (*.cmake), listed
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${_f}.cmake)
 endforeach()

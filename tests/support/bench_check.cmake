@@ -1,4 +1,4 @@
-# cmake -DCMD=ramo -DARGS=a|b|c -DMODE=bench|passes|rerun -DOUT=dir -P bench_check.cmake.script
+# cmake -DCMD=ramo -DARGS=a|b|c -DMODE=bench|passes|rerun -DOUT=dir -P bench_check.cmake
 # Runs `ramo bench ... --json` and checks the JSON it prints (tests/contract/bench.cmake; not
 # named *.cmake: the fragments of this directory are globbed).
 string(REPLACE "|" ";" _args "${ARGS}")

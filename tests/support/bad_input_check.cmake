@@ -1,4 +1,4 @@
-# cmake -DRAMO=ramo -DFIRMWARE=ramo-firmware -DSRC=source -DWORK=dir -P bad_input_check.cmake.script
+# cmake -DRAMO=ramo -DFIRMWARE=ramo-firmware -DSRC=source -DWORK=dir -P bad_input_check.cmake
 # Builds the bad inputs in WORK and runs every case (tests/contract/bad_input.cmake).
 if(NOT DEFINED CASE_TIMEOUT)
   set(CASE_TIMEOUT 60)  # s per case: a FIFO that blocks fails the case instead of hanging
