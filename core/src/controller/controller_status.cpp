@@ -1,4 +1,5 @@
-#include "ramo/core/controller/controller.hpp"
+// Names of the controller status codes; only the status header, not controller.hpp.
+#include "ramo/core/controller/controller_status.hpp"
 
 namespace ramo {
 

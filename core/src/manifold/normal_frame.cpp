@@ -4,16 +4,6 @@
 
 namespace ramo::manifold {
 
-const char* toString(ManifoldStatus s) {
-  switch (s) {
-    case ManifoldStatus::kOk: return "ok";
-    case ManifoldStatus::kSingularSurface: return "singular surface point (|g_u x g_v| = 0)";
-    case ManifoldStatus::kDegenerateFrame: return "degenerate normal frame (x_0 blend vanished)";
-    case ManifoldStatus::kNonFinite: return "non-finite input";
-  }
-  return "unknown";
-}
-
 namespace {
 
 /// x = e - (e.z) z and its derivative along dz, for a fixed vector e.

@@ -1,5 +1,5 @@
 // Names of the QP status codes (the CLI prints them).
-#include "ramo/core/qp/qp.hpp"
+#include "ramo/core/qp/qp_status.hpp"
 
 namespace ramo::qp {
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ramo/core/chain_status.hpp"
 #include "ramo/core/so3.hpp"
 
 namespace ramo {
@@ -53,15 +54,6 @@ struct ChainDescription {
   Pose tip_offset;                       ///< tip link frame in the frame of body joints.size()
   std::vector<LinkDescription> links;    ///< every link between base and tip
 };
-
-enum class ChainStatus : int {
-  kOk = 0,
-  kJointCountMismatch = -1,  ///< description has a different number of movable joints than NJ
-  kBadAxis = -2,             ///< joint axis is zero or not finite
-  kBadLimits = -3,           ///< lower > upper, or velocity limit <= 0, or not finite
-};
-
-[[nodiscard]] const char* toString(ChainStatus s);
 
 template <int NJ>
 struct Chain {

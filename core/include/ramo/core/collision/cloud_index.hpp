@@ -23,17 +23,11 @@
 #include <cstdint>
 #include <memory>
 
+#include "ramo/core/collision/cloud_build_status.hpp"
 #include "ramo/core/collision/hull.hpp"
 #include "ramo/core/collision/proximity.hpp"
 
 namespace ramo::collision {
-
-enum class CloudBuildStatus : int {
-  kOk = 0,
-  kOverCapacity = -1,  ///< more finite points than Capacity: the index is left empty
-};
-
-[[nodiscard]] const char* toString(CloudBuildStatus s);
 
 template <int Capacity>
 class CloudIndex {

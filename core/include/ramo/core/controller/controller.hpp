@@ -36,6 +36,7 @@
 #include "ramo/core/collision/cloud_index.hpp"
 #include "ramo/core/collision/convex.hpp"
 #include "ramo/core/collision/hull.hpp"
+#include "ramo/core/controller/controller_status.hpp"
 #include "ramo/core/controller/faults.hpp"
 #include "ramo/core/controller/profile.hpp"
 #include "ramo/core/dims.hpp"
@@ -245,17 +246,6 @@ struct RowLog {
   int count = 0;
   std::array<LoggedRow<NV>, static_cast<std::size_t>(Capacity)> rows{};
 };
-
-/// Result of configure()/start().
-enum class [[nodiscard]] ControllerStatus : int {
-  kOk = 0,
-  kBadConfig = -1,        ///< non-positive dt, gains or weights, bad hull, bad instance s
-  kBadSkinCell = -2,      ///< a skin cell on a body outside the chain
-  kNotConfigured = -3,
-  kNonFiniteStart = -4,   ///< start() got non-finite q or object pose
-  kBadGoal = -5,          ///< start(): the goal pose on the manifold is not finite (e.g. an absurd surface size)
-};
-[[nodiscard]] const char* toString(ControllerStatus s);
 
 template <class D>
 class Controller {

@@ -29,19 +29,10 @@
 
 #include <cstdint>
 
+#include "ramo/core/manifold/manifold_status.hpp"
 #include "ramo/core/manifold/surface.hpp"
 
 namespace ramo::manifold {
-
-/// Status of a manifold evaluation; negative values are faults (outputs stay finite).
-enum class ManifoldStatus : std::int8_t {
-  kOk = 0,
-  kSingularSurface = -1,  ///< |g_u x g_v| ~ 0 (e.g. a sphere pole): z_perp falls back to z_0, derivatives 0
-  kDegenerateFrame = -2,  ///< x_perp undefined (see above); a fallback perpendicular is used
-  kNonFinite = -3,        ///< a non-finite input
-};
-
-[[nodiscard]] const char* toString(ManifoldStatus s);
 
 /// s = |x_0 - (x_0 . z) z| below which the blend starts / is complete (dimensionless, = sin of
 /// the angle between x_0 and the normal).

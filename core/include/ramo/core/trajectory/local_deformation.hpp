@@ -21,6 +21,7 @@
 
 #include "ramo/core/so3.hpp"
 #include "ramo/core/trajectory/motion_model.hpp"
+#include "ramo/core/trajectory/trajectory_status.hpp"
 
 namespace ramo::traj {
 
@@ -31,13 +32,6 @@ using BumpArray = std::array<double, static_cast<std::size_t>(H)>;
 inline constexpr double kTangentEps = 1e-3;  ///< relative to MotionModel::tangentScale()
 inline constexpr double kNormalEps = 1e-3;   ///< on |d_aux x T_f|
 
-/// Result of LocalDeformation::configure().
-enum class DeformationStatus : int {
-  kOk = 0,
-  kBadWidth = -1,   ///< a width is not finite or not > 0
-  kBadCentre = -2,  ///< a centre is not finite
-};
-[[nodiscard]] const char* toString(DeformationStatus s);
 
 /// Order-4 bump of eq. (3)-(4): a = 16 s_h^2 (1 - s_h)^2 for s_h in [0, 1], else 0, with
 /// s_h = (s - (c - w/2)) / w. C^1, peak 1 at s = c. Writes a and da/ds.

@@ -16,20 +16,10 @@
 #include "ramo/core/so3.hpp"
 #include "ramo/core/trajectory/eval_flags.hpp"
 #include "ramo/core/trajectory/learned_model.hpp"
+#include "ramo/core/trajectory/trajectory_status.hpp"
 
 namespace ramo::traj {
 
-/// Result of MotionModel::load().
-enum class ModelStatus : int {
-  kOk = 0,
-  kSampleCountMismatch = -1,  ///< the data has a different K than the compiled model
-  kLatentCountMismatch = -2,  ///< the data has a different M than the compiled model
-  kBadSamples = -3,           ///< samples not strictly increasing, or not spanning [0, 1]
-  kNotFinite = -4,            ///< a NaN or Inf in mean, basis, sigma2 or d_aux
-  kBadShape = -5,             ///< mean is not K x 3 or basis not 3K x M
-  kBadAuxDirection = -6,      ///< d_aux is (nearly) zero
-};
-[[nodiscard]] const char* toString(ModelStatus s);
 
 
 /// Everything eq. (1) gives at one s.
