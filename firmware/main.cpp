@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ramo/config/bus_loader.hpp"
+#include "ramo/config/deployment.hpp"
 #include "ramo/config/pcd_reader.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
@@ -331,12 +332,9 @@ int main(int argc, char** argv) {
   }
   try {
     const config::TaskDescription desc = config::loadTaskDescription(a.task);
-    const std::size_t dofs = desc.manifold.tool.size();
-    if (dofs == static_cast<std::size_t>(SuctionDims::kToolDofs)) return runApp<SuctionDims>(a, desc);
-    if (dofs == static_cast<std::size_t>(GripperDims::kToolDofs)) return runApp<GripperDims>(a, desc);
-    std::fprintf(stderr, "ramo-firmware: %s: %zu tool DOF; this firmware is built for 1 (suction) or 3 (gripper)\n",
-                 a.task.c_str(), dofs);
-    return 2;
+    return config::withDeployment(config::deploymentOf(desc), [&](auto dims) {
+      return runApp<typename decltype(dims)::type>(a, desc);
+    });
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "ramo-firmware: %s\n", e.what());
     return 2;

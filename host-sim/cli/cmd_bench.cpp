@@ -40,6 +40,7 @@
 #include "commands.hpp"
 #include "ramo/alloc_count/alloc_count.hpp"
 #include "ramo/config/file_check.hpp"
+#include "ramo/config/deployment.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/firmware/rt_setup.hpp"
 #include "ramo/plant/session_replay.hpp"
@@ -726,11 +727,9 @@ int runBench(const BenchOptions& o) {
     }
     const SessionManifest m = firmware::loadSessionManifest(dir);
     const auto target = saved["cycle"].get<std::uint64_t>();
-    switch (firmware::sessionToolDofs(m)) {
-      case 1: return rerun<SuctionDims>(o, m, target, saved);
-      case 3: return rerun<GripperDims>(o, m, target, saved);
-      default: std::cerr << "ramo bench: the session's task is neither SuctionDims nor GripperDims\n"; return kExitBadInput;
-    }
+    return config::withDeployment(firmware::sessionDeployment(m), [&](auto dims) {
+      return rerun<typename decltype(dims)::type>(o, m, target, saved);
+    });
   }
 
   std::string dir = o.session;
@@ -771,11 +770,9 @@ int runBench(const BenchOptions& o) {
     return kExitBadInput;
   }
   const SessionManifest m = firmware::loadSessionManifest(dir);
-  switch (firmware::sessionToolDofs(m)) {
-    case 1: return bench<SuctionDims>(o, m, record_s, t_start);
-    case 3: return bench<GripperDims>(o, m, record_s, t_start);
-    default: std::cerr << "ramo bench: the session's task is neither SuctionDims nor GripperDims\n"; return kExitBadInput;
-  }
+  return config::withDeployment(firmware::sessionDeployment(m), [&](auto dims) {
+    return bench<typename decltype(dims)::type>(o, m, record_s, t_start);
+  });
 }
 
 void addBenchCommand(CLI::App& app, Runner& run) {

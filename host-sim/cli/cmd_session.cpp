@@ -12,7 +12,9 @@
 
 #include "commands.hpp"
 #include "ramo/config/bus_loader.hpp"
+#include "ramo/config/deployment.hpp"
 #include "ramo/config/file_check.hpp"
+#include "ramo/config/task_loader.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
 #include "ramo/plant/session_replay.hpp"
 
@@ -51,10 +53,8 @@ ReplaySummary replay(const firmware::SessionManifest& m, std::uint64_t cycles) {
 }
 
 ReplaySummary replayAny(const firmware::SessionManifest& m, std::uint64_t cycles) {
-  const std::size_t dofs = firmware::sessionToolDofs(m);
-  if (dofs == static_cast<std::size_t>(SuctionDims::kToolDofs)) return replay<SuctionDims>(m, cycles);
-  if (dofs == static_cast<std::size_t>(GripperDims::kToolDofs)) return replay<GripperDims>(m, cycles);
-  throw config::ConfigError(m.task_file, 0, std::to_string(dofs) + " tool DOF; ramo is built for 1 (suction) or 3 (gripper)");
+  return config::withDeployment(firmware::sessionDeployment(m),
+                                [&](auto dims) { return replay<typename decltype(dims)::type>(m, cycles); });
 }
 
 /// The files a session names must be regular files (gzopen of a FIFO would block).
@@ -165,7 +165,8 @@ int runInfo(const SessionCliOptions& o) {
   if (parsed.size() == 0) throw config::ConfigError(log_path, 0, "bus log: no frame");
   const std::size_t lines = parsed.size();
   // The task and bus it names load as the replay would load them.
-  const std::size_t dofs = firmware::sessionToolDofs(m);
+  const config::TaskDescription task = config::loadTaskDescription(m.task_file);
+  const std::size_t dofs = task.manifold.tool.size();
   const config::BusConfig bus = config::loadAndCheckBusConfig(m.bus_file);
   std::cout << "session " << m.name << " (recorded by " << m.recorded_by << ")\n"
             << "  task " << m.task_file << " (" << dofs << " tool DOF)\n  bus  " << m.bus_file << " (" << bus.buses.size()

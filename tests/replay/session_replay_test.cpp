@@ -78,7 +78,8 @@ ReplayRun replay(const firmware::SessionManifest& m) {
 }
 
 ReplayRun replayAny(const firmware::SessionManifest& m) {
-  return firmware::sessionToolDofs(m) == 3 ? replay<GripperDims>(m) : replay<SuctionDims>(m);
+  return config::withDeployment(firmware::sessionDeployment(m),
+                                [&](auto dims) { return replay<typename decltype(dims)::type>(m); });
 }
 
 class ReplaySession : public ::testing::TestWithParam<const char*> {};

@@ -2,5 +2,5 @@ ramo_add_test(test_controller_parts SOURCES ${CMAKE_CURRENT_LIST_DIR}/controller
 ramo_add_test(test_controller_restart SOURCES ${CMAKE_CURRENT_LIST_DIR}/controller_restart_test.cpp LIBS ramo::core ramo::learn LABELS unit)
 ramo_add_test(test_controller SOURCES ${CMAKE_CURRENT_LIST_DIR}/controller_test.cpp LIBS ramo::core ramo::learn LABELS unit)
 if(RAMO_BUILD_TOOLS)
-  ramo_add_test(test_task_loader SOURCES ${CMAKE_CURRENT_LIST_DIR}/task_loader_test.cpp LIBS ramo::config LABELS unit)
+  ramo_add_test(test_task_loader SOURCES ${CMAKE_CURRENT_LIST_DIR}/task_loader_test.cpp ${CMAKE_CURRENT_LIST_DIR}/deployment_test.cpp LIBS ramo::config LABELS unit)
 endif()

@@ -222,7 +222,7 @@ TEST_F(SessionFiles, ASnapshotMakesTheSessionRelocatable) {
   fs::rename(dir_, moved + "/s");
   const firmware::SessionManifest n = firmware::loadSessionManifest(moved + "/s");
   EXPECT_EQ(fs::path(n.task_file).parent_path(), fs::path(moved + "/s"));
-  EXPECT_EQ(firmware::sessionToolDofs(n), 1u);
+  EXPECT_EQ(firmware::sessionDeployment(n), config::Deployment::kSuction);
   firmware::SessionReplay<SuctionDims> r(n);  // loads the copied task, URDF, model and bus
   EXPECT_EQ(r.run(), 10u);
   fs::rename(moved + "/s", dir_);

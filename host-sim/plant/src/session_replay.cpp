@@ -244,8 +244,8 @@ std::string framesOnly(std::string_view stream) {
 
 // ---- replay ---------------------------------------------------------------------------------
 
-std::size_t sessionToolDofs(const SessionManifest& m) {
-  return config::loadTaskDescription(m.task_file).manifold.tool.size();
+config::Deployment sessionDeployment(const SessionManifest& m) {
+  return config::deploymentOf(config::loadTaskDescription(m.task_file));
 }
 
 template <class D>

@@ -154,13 +154,9 @@ class Loader {
     {
       const YAML::Node n = r_.required(root, "deployment", "scenario");
       const std::string d = r_.text(n, "deployment");
-      if (d == "suction") {
-        s.deployment = Deployment::kSuction;
-      } else if (d == "gripper") {
-        s.deployment = Deployment::kGripper;
-      } else {
-        r_.fail(n, "deployment: '" + d + "' is not one of suction, gripper");
-      }
+      const std::optional<config::Deployment> named = config::deploymentNamed(d);
+      if (!named) r_.fail(n, "deployment: '" + d + "' is not one of " + config::deploymentNames());
+      s.deployment = *named;
     }
     s.duration_s = r_.positive(r_.required(root, "duration", "scenario"), "duration");
     if (s.duration_s > 600.0) r_.fail(root["duration"], "duration: at most 600 s");

@@ -16,6 +16,7 @@
 #include <ctime>
 
 #include "ramo/config/bus_loader.hpp"
+#include "ramo/config/deployment.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/plant/session_replay.hpp"
@@ -960,11 +961,8 @@ SimResult runScenario(const Scenario& scenario, const SimOptions& options) {
   SimResult r;
   removeOutputs(options.out_dir);
   try {
-    if (scenario.deployment == Deployment::kSuction) {
-      runDeployment<SuctionDims>(scenario, options, r);
-    } else {
-      runDeployment<GripperDims>(scenario, options, r);
-    }
+    config::withDeployment(scenario.deployment,
+                           [&](auto dims) { runDeployment<typename decltype(dims)::type>(scenario, options, r); });
   } catch (...) {
     try {
       removeOutputs(options.out_dir);

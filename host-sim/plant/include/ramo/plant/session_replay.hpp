@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "ramo/config/bus_loader.hpp"
+#include "ramo/config/deployment.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/firmware/session_record.hpp"
 #include "ramo/hal/can_bus.hpp"
@@ -123,8 +124,9 @@ struct SessionReplayOptions {
   std::int64_t (*clock_ns)() = nullptr;
 };
 
-/// The tool DOF count of the session's task (1: SuctionDims, 3: GripperDims) to pick D.
-[[nodiscard]] std::size_t sessionToolDofs(const SessionManifest& m);
+/// The deployment of the session's task (config::deploymentOf), to pick D with
+/// config::withDeployment(). Throws ConfigError when the task fits none.
+[[nodiscard]] config::Deployment sessionDeployment(const SessionManifest& m);
 
 template <class D>
 class SessionReplay {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ramo/config/deployment.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/core/so3.hpp"
 
@@ -108,12 +109,10 @@ struct Expected {
   std::string hold_reason;                ///< the supervisor's last hold reason must be this ("": not checked)
 };
 
-enum class Deployment { kSuction, kGripper };
-
 struct Scenario {
   std::string file, name, description;
   std::string task_file, bus_file, robot_file;  ///< resolved paths (robot: "" = the task's URDF)
-  Deployment deployment = Deployment::kSuction;
+  config::Deployment deployment = config::Deployment::kSuction;
   double duration_s = 10.0;
   // initial state: joints, or a tool pose solved by IK from a seed
   std::vector<double> initial_joints;

@@ -1,0 +1,94 @@
+// config::deploymentOf / withDeployment: the one dispatch from a task file to a Controller<D>.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <type_traits>
+
+#include "../support/robots.hpp"
+#include "ramo/config/deployment.hpp"
+#include "ramo/config/task_loader.hpp"
+
+namespace ramo {
+namespace {
+
+template <class D>
+struct Seen {
+  static constexpr int kToolDofs = D::kToolDofs;
+};
+
+TEST(Deployment, ShippedTasksSelectTheirDeployment) {
+  const config::TaskDescription suction =
+      config::loadTaskDescription(test::sourcePath("config/tasks/suction_sphere.yaml"));
+  const config::TaskDescription gripper =
+      config::loadTaskDescription(test::sourcePath("config/tasks/gripper_cylinder.yaml"));
+  EXPECT_EQ(config::deploymentOf(suction), config::Deployment::kSuction);
+  EXPECT_EQ(config::deploymentOf(gripper), config::Deployment::kGripper);
+}
+
+TEST(Deployment, VisitorGetsTheDeploymentsDims) {
+  const auto dims_of = [](config::Deployment d) {
+    return config::withDeployment(d, [](auto dims) {
+      using D = typename decltype(dims)::type;
+      if constexpr (std::is_same_v<D, SuctionDims>) return std::string("SuctionDims");
+      if constexpr (std::is_same_v<D, GripperDims>) return std::string("GripperDims");
+      return std::string("other");
+    });
+  };
+  EXPECT_EQ(dims_of(config::Deployment::kSuction), "SuctionDims");
+  EXPECT_EQ(dims_of(config::Deployment::kGripper), "GripperDims");
+  for (const config::DeploymentInfo& i : config::kDeployments) {
+    EXPECT_EQ(dims_of(i.deployment), i.dims) << i.name;
+    EXPECT_EQ(config::withDeployment(i.deployment, [](auto dims) { return Seen<typename decltype(dims)::type>::kToolDofs; }),
+              i.tool_dofs)
+        << i.name;
+  }
+}
+
+TEST(Deployment, NamesRoundTrip) {
+  for (const config::DeploymentInfo& i : config::kDeployments) {
+    EXPECT_EQ(config::deploymentNamed(config::toString(i.deployment)), i.deployment) << i.name;
+  }
+  EXPECT_EQ(config::deploymentNamed("suction"), config::Deployment::kSuction);
+  EXPECT_EQ(config::deploymentNamed("gripper"), config::Deployment::kGripper);
+  EXPECT_FALSE(config::deploymentNamed("Suction"));
+  EXPECT_FALSE(config::deploymentNamed("vacuum"));
+  EXPECT_FALSE(config::deploymentNamed(""));
+  EXPECT_EQ(config::deploymentNames(), "suction, gripper");
+}
+
+TEST(Deployment, TaskFittingNoDeploymentIsRefusedAtItsToolLine) {
+  std::ifstream in(test::sourcePath("config/tasks/suction_sphere.yaml"));
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string from = "dofs: suction";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "dofs: [theta_z, phi_z]");
+  const std::string bound = "    theta_z: [-pi, pi]";
+  ASSERT_NE(text.find(bound), std::string::npos);
+  text.insert(text.find(bound), "    phi_z: [0.0, 0.03]\n");  // every tool DOF needs its bounds
+  for (const std::string rel : {"robots/", "models/"}) {  // the copy's relative paths, made absolute
+    for (std::size_t at = text.find("../" + rel); at != std::string::npos; at = text.find("../" + rel, at)) {
+      text.replace(at, 3 + rel.size(), test::sourcePath("config/" + rel));
+    }
+  }
+  const std::string path = test::sourcePath("build/test-tasks/deployment_two_dofs.yaml");
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+  const config::TaskDescription d = config::loadTaskDescription(path);
+  ASSERT_EQ(d.manifold.tool.size(), 2u);
+  try {
+    (void)config::deploymentOf(d);
+    FAIL() << "a task with 2 tool DOF selected a deployment";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 17);  // tool.dofs in suction_sphere.yaml
+    EXPECT_NE(std::string(e.what()).find("2 tool DOF; this build's deployments take 1 (suction, SuctionDims) or 3 "
+                                         "(gripper, GripperDims)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ramo
