@@ -295,8 +295,8 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
   if (d.preferred[0] && d.preferred[1]) {
     NonlinearBounds nb;
     d.surface.nonlinearBounds(*d.preferred[0], *d.preferred[1], nb);
-    for (int k = 0; k < nb.count; ++k) {
-      if (nb.rows[static_cast<std::size_t>(k)].value > 1e-12) {
+    for (const NonlinearBound& b : nb) {
+      if (b.value > 1e-12) {
         P.fail(object["preferred"], "preferred (u, v) lies outside the " + std::string(d.surface.name()) +
                                         "'s nonlinear bound (e.g. u^2 + v^2 <= R^2)");
       }
@@ -307,8 +307,8 @@ TaskManifoldDescription parseTaskManifold(const YAML::Node& root, const std::str
     NonlinearBounds nb;
     const double u = std::clamp(0.0, d.lower[0], d.upper[0]), v = std::clamp(0.0, d.lower[1], d.upper[1]);
     d.surface.nonlinearBounds(u, v, nb);
-    for (int k = 0; k < nb.count; ++k) {
-      if (nb.rows[static_cast<std::size_t>(k)].value > 1e-12) {
+    for (const NonlinearBound& b : nb) {
+      if (b.value > 1e-12) {
         P.fail(object["bounds"], "object.bounds leave no point of the " + std::string(d.surface.name()) +
                                      " inside its nonlinear bound");
       }

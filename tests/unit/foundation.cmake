@@ -3,3 +3,4 @@ ramo_add_test(test_chain SOURCES ${CMAKE_CURRENT_LIST_DIR}/chain_test.cpp LIBS r
 if(RAMO_BUILD_TOOLS)
   ramo_add_test(test_urdf_loader SOURCES ${CMAKE_CURRENT_LIST_DIR}/urdf_loader_test.cpp LIBS ramo::config LABELS unit)
 endif()
+ramo_add_test(test_fixed_vector SOURCES ${CMAKE_CURRENT_LIST_DIR}/fixed_vector_test.cpp LIBS ramo::core LABELS unit)

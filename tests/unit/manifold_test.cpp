@@ -53,15 +53,15 @@ TEST(Surfaces, DiskNonlinearBoundIsEq14) {
   const Disk d{0.1, 0.0};
   NonlinearBounds nb;
   surfaceNonlinearBounds(d, 0.06, -0.07, nb);
-  ASSERT_EQ(nb.count, 1);
-  EXPECT_NEAR(nb.rows[0].value, 0.06 * 0.06 + 0.07 * 0.07 - 0.01, 1e-15);
-  EXPECT_NEAR(nb.rows[0].d_u, 0.12, 1e-15);
-  EXPECT_NEAR(nb.rows[0].d_v, -0.14, 1e-15);
+  ASSERT_EQ(nb.size(), 1u);
+  EXPECT_NEAR(nb[0].value, 0.06 * 0.06 + 0.07 * 0.07 - 0.01, 1e-15);
+  EXPECT_NEAR(nb[0].d_u, 0.12, 1e-15);
+  EXPECT_NEAR(nb[0].d_v, -0.14, 1e-15);
   surfaceNonlinearBounds(CylinderSide{}, 0.0, 0.0, nb);
-  EXPECT_EQ(nb.count, 0);
+  EXPECT_EQ(nb.size(), 0u);
   const AnySurface any = d;
   any.nonlinearBounds(0.06, -0.07, nb);
-  EXPECT_EQ(nb.count, 1);
+  EXPECT_EQ(nb.size(), 1u);
 }
 
 // --- the normal frame ------------------------------------------------------------------

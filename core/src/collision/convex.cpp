@@ -54,14 +54,13 @@ ConvexObstacle makeCylinderObstacle(double radius, double half_length, const Pos
 }
 
 bool makePointSetObstacle(const Vec3* points, int n, const Pose& pose, ConvexObstacle& out) {
-  if (n < 1 || n > ConvexObstacle::kMaxPoints) return false;
+  if (n < 1 || static_cast<std::size_t>(n) > ConvexObstacle::kMaxPoints) return false;
   out = ConvexObstacle{};
   out.shape = ConvexShape::kPointSet;
   out.pose = pose;
-  out.point_count = n;
   Vec3 sum = Vec3::Zero();
   for (int i = 0; i < n; ++i) {
-    out.points[static_cast<std::size_t>(i)] = points[i];
+    if (!out.points.push_back(points[i])) return false;  // not reached: n <= kMaxPoints
     sum += points[i];
   }
   out.centre_local = sum / static_cast<double>(n);
@@ -89,16 +88,16 @@ Vec3 localSupport(const ConvexObstacle& o, const Vec3& d) {
       return {o.radius * d.x() / rho, o.radius * d.y() / rho, z};
     }
     case ConvexShape::kPointSet: {
-      int best = 0;
+      std::size_t best = 0;
       double best_dot = o.points[0].dot(d);
-      for (int i = 1; i < o.point_count; ++i) {
-        const double v = o.points[static_cast<std::size_t>(i)].dot(d);
+      for (std::size_t i = 1; i < o.points.size(); ++i) {
+        const double v = o.points[i].dot(d);
         if (v > best_dot) {
           best_dot = v;
           best = i;
         }
       }
-      return o.points[static_cast<std::size_t>(best)];
+      return o.points[best];
     }
   }
   return Vec3::Zero();

@@ -30,8 +30,8 @@ SurfacePoint Disk::evaluate(double u, double v) const {
 SurfaceDomain Disk::domain() const { return {{-radius, radius, false}, {-radius, radius, false}}; }
 
 void Disk::nonlinearBounds(double u, double v, NonlinearBounds& out) const {
-  out.count = 1;
-  out.rows[0] = {u * u + v * v - radius * radius, 2.0 * u, 2.0 * v};
+  out.clear();
+  (void)out.push_back({u * u + v * v - radius * radius, 2.0 * u, 2.0 * v});  // fits: empty, capacity >= 1
 }
 
 SurfacePoint CylinderSide::evaluate(double u, double v) const {

@@ -27,9 +27,7 @@ std::string resolve(const std::string& dir, const std::string& path) {
 
 hal::SendResult CaptureBus::send(const hal::CanFrame& frame) {
   const hal::SendResult r = inner_.send(frame);
-  if (n_ < kCapacity) {
-    frames_[n_++] = frame;
-  } else {
+  if (!frames_.push_back(frame)) {
     ++dropped_;
     ++overflow_;
   }

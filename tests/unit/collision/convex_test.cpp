@@ -188,5 +188,23 @@ TEST(ConvexDistanceMpr, ExactForSpheresAndFacesApproximateAtEdges) {
   EXPECT_GT(worst, 1e-6);  // documents why distance() does not use MPR for the separation
 }
 
+TEST(ConvexPointSet, HoldsUpToItsCapacityAndSupportsOnlyItsOwnPoints) {
+  std::array<Vec3, ConvexObstacle::kMaxPoints + 1> v;
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(static_cast<double>(i), 0.0, 0.0);
+  ConvexObstacle o;
+  EXPECT_FALSE(makePointSetObstacle(v.data(), static_cast<int>(v.size()), Pose{}, o));
+  EXPECT_FALSE(makePointSetObstacle(v.data(), 0, Pose{}, o));
+  ASSERT_TRUE(makePointSetObstacle(v.data(), static_cast<int>(ConvexObstacle::kMaxPoints), Pose{}, o));
+  EXPECT_EQ(o.points.size(), ConvexObstacle::kMaxPoints);
+  EXPECT_EQ(coreSupport(o, Vec3::UnitX()), v[ConvexObstacle::kMaxPoints - 1]);
+  // Rebuilt from two points: the 64 earlier ones are gone, the support is one of the two.
+  const std::array<Vec3, 2> two{Vec3(0.5, 0.0, 0.0), Vec3(-0.5, 0.0, 0.0)};
+  ASSERT_TRUE(makePointSetObstacle(two.data(), 2, Pose{}, o));
+  EXPECT_EQ(o.points.size(), 2u);
+  EXPECT_EQ(coreSupport(o, Vec3::UnitX()), two[0]);
+  EXPECT_EQ(coreSupport(o, -Vec3::UnitX()), two[1]);
+  EXPECT_EQ(o.centre_local, Vec3::Zero());
+}
+
 }  // namespace
 }  // namespace ramo::collision

@@ -20,11 +20,12 @@
 ///    and capsule sides, approximate near edges and corners. Kept as a cross-check.
 /// Nothing here allocates or throws.
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "ramo/core/collision/hull.hpp"
 #include "ramo/core/collision/proximity.hpp"
+#include "ramo/core/fixed_vector.hpp"
 
 namespace ramo::collision {
 
@@ -35,14 +36,13 @@ enum class ConvexShape : std::uint8_t { kSphere, kBox, kCapsule, kCylinder, kPoi
 /// A convex obstacle in its own frame (axis along local z for capsules and cylinders,
 /// centred at the frame origin), placed in the world by `pose`.
 struct ConvexObstacle {
-  static constexpr int kMaxPoints = 64;  ///< vertices of a convex point set
+  static constexpr std::size_t kMaxPoints = 64;  ///< vertices of a convex point set
   ConvexShape shape = ConvexShape::kSphere;
   Pose pose;                              ///< obstacle frame in the world; update per cycle
   double radius = 0.0;                    ///< sphere, capsule, cylinder radius (m)
   double half_length = 0.0;               ///< capsule segment / cylinder half length along z (m)
   Vec3 half_extents = Vec3::Zero();       ///< box half sizes (m)
-  std::array<Vec3, kMaxPoints> points{};  ///< point-set vertices in the obstacle frame (m)
-  int point_count = 0;
+  FixedVector<Vec3, kMaxPoints> points;   ///< point-set vertices in the obstacle frame (m)
   Vec3 centre_local = Vec3::Zero();       ///< an interior point of the core (frame), MPR's centre
 };
 

@@ -88,8 +88,7 @@ void manifoldRows(const AllowableManifold<T, S>& m, const typename AllowableMani
   }
   NonlinearBounds nb;
   surfaceNonlinearBounds(m.surface, chi[0], chi[1], nb);
-  for (int k = 0; k < nb.count; ++k) {
-    const NonlinearBound& b = nb.rows[static_cast<std::size_t>(k)];
+  for (const NonlinearBound& b : nb) {
     ManifoldRow<T>& r = push();
     r.kind = ManifoldRowKind::kNonlinearBound;
     r.variable = -1;
@@ -118,8 +117,8 @@ bool insideBounds(const AllowableManifold<T, S>& m, const typename AllowableMani
   }
   NonlinearBounds nb;
   surfaceNonlinearBounds(m.surface, chi[0], chi[1], nb);
-  for (int k = 0; k < nb.count; ++k) {
-    if (nb.rows[static_cast<std::size_t>(k)].value > tol) return false;
+  for (const NonlinearBound& b : nb) {
+    if (b.value > tol) return false;
   }
   return true;
 }

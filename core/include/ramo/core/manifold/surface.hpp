@@ -13,9 +13,10 @@
 ///
 /// Everything here is allocation-free, exception-free and usable per cycle.
 
-#include <array>
 #include <concepts>
+#include <cstddef>
 
+#include "ramo/core/fixed_vector.hpp"
 #include "ramo/core/so3.hpp"
 
 namespace ramo::manifold {
@@ -55,11 +56,8 @@ struct NonlinearBound {
 /// Capacity of nonlinear bounds one surface may declare.
 inline constexpr int kMaxNonlinearBounds = 2;
 
-/// The nonlinear bounds of one surface at (u, v); `count` rows are valid.
-struct NonlinearBounds {
-  int count = 0;
-  std::array<NonlinearBound, kMaxNonlinearBounds> rows{};
-};
+/// The nonlinear bounds of one surface at (u, v).
+using NonlinearBounds = FixedVector<NonlinearBound, static_cast<std::size_t>(kMaxNonlinearBounds)>;
 
 /// What every surface must provide. `evaluate` must be defined for every (u, v) in its
 /// domain (a singular point, |g_u x g_v| = 0, is reported by the normal frame, never UB).
@@ -75,10 +73,10 @@ concept SurfaceWithNonlinearBounds = Surface<S> && requires(const S& s, double u
   { s.nonlinearBounds(u, v, nb) } -> std::same_as<void>;
 };
 
-/// The nonlinear bounds of `s` at (u, v); count = 0 for a surface that declares none.
+/// The nonlinear bounds of `s` at (u, v); none for a surface that declares none.
 template <Surface S>
 inline void surfaceNonlinearBounds(const S& s, double u, double v, NonlinearBounds& out) {
-  out.count = 0;
+  out.clear();
   if constexpr (SurfaceWithNonlinearBounds<S>) s.nonlinearBounds(u, v, out);
 }
 

@@ -16,7 +16,6 @@
 /// on the target); cycle() is the firmware cycle and allocates nothing when command capture
 /// is off.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,6 +24,7 @@
 
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/deployment.hpp"
+#include "ramo/core/fixed_vector.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/firmware/session_record.hpp"
 #include "ramo/hal/can_bus.hpp"
@@ -48,10 +48,10 @@ class CaptureBus final : public hal::CanBus {
   [[nodiscard]] const hal::BusCounters& counters() const override { return inner_.counters(); }
   [[nodiscard]] std::string_view name() const override { return inner_.name(); }
   void advanceTo(std::int64_t time_us) override { inner_.advanceTo(time_us); }
-  [[nodiscard]] std::size_t size() const { return n_; }
+  [[nodiscard]] std::size_t size() const { return frames_.size(); }
   [[nodiscard]] const hal::CanFrame& frame(std::size_t i) const { return frames_[i]; }
   void clear() {
-    n_ = 0;
+    frames_.clear();
     dropped_ = 0;
   }
   /// Frames not kept since the last clear(), and in all.
@@ -60,8 +60,7 @@ class CaptureBus final : public hal::CanBus {
 
  private:
   hal::CanBus& inner_;
-  std::array<hal::CanFrame, kCapacity> frames_{};
-  std::size_t n_ = 0;
+  FixedVector<hal::CanFrame, kCapacity> frames_;
   std::uint64_t dropped_ = 0, overflow_ = 0;
 };
 
