@@ -1,6 +1,12 @@
 #pragma once
 /// Implementation of Controller<D> (controller.hpp). Included by the one .cpp per
 /// deployment that instantiates it; nothing else needs this header.
+///
+/// Over 600 lines on purpose: step() (~300 of them) adds every constraint row of one cycle,
+/// 1 to 8 in the paper's numbering (sec. V), in one function, because that order is the
+/// QP's row order and so fixes the command bit for bit (tests/replay); one reading shows
+/// it whole. The rest is set-up (configure, start) and the hull collection that feeds
+/// constraint 7; those are the parts to move out when the file grows.
 
 #include <algorithm>
 #include <cmath>
