@@ -1,7 +1,6 @@
 #include "ramo/sim/simulator.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,113 +19,25 @@
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
 #include "ramo/plant/session_replay.hpp"
-#include "ramo/sim/report.hpp"
 #include "ramo/plant/sim_plant.hpp"
 #include "ramo/firmware/supervisor.hpp"
 #include "ramo/hal/recording_bus.hpp"
 #include "ramo/hal/skin.hpp"
 #include "ramo/sim/scene.hpp"
+#include "csv_writer.hpp"
+#include "run_outcome.hpp"
+#include "sim_world.hpp"
 
 namespace ramo::sim {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-using Json = nlohmann::json;
-
-/// Fast, locale-free, deterministic CSV writer (shortest round-trip doubles).
-class CsvWriter {
- public:
-  explicit CsvWriter(const std::string& path) {
-    if (!path.empty()) f_ = std::fopen(path.c_str(), "wb");
-    buf_.resize(1 << 20);
-  }
-  ~CsvWriter() {
-    flush();
-    if (f_ != nullptr) std::fclose(f_);
-  }
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
-  [[nodiscard]] bool ok() const { return f_ != nullptr; }
-  void num(double v) {
-    sep();
-    if (!std::isfinite(v)) {
-      text(std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
-      return;
-    }
-    if (v == 0.0) v = 0.0;  // no "-0"
-    reserve(32);
-    const auto r = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size(), v);
-    used_ = static_cast<std::size_t>(r.ptr - buf_.data());
-  }
-  void integer(long long v) {
-    sep();
-    reserve(24);
-    const auto r = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size(), v);
-    used_ = static_cast<std::size_t>(r.ptr - buf_.data());
-  }
-  void str(const char* s) {
-    sep();
-    text(s);
-  }
-  void endLine() {
-    reserve(1);
-    buf_[used_++] = '\n';
-    first_ = true;
-    if (used_ > buf_.size() / 2) flush();
-  }
-  void flush() {
-    if (f_ != nullptr && used_ > 0) std::fwrite(buf_.data(), 1, used_, f_);
-    used_ = 0;
-  }
-
- private:
-  void sep() {
-    if (!first_) {
-      reserve(1);
-      buf_[used_++] = ',';
-    }
-    first_ = false;
-  }
-  void text(const char* s) {
-    for (; *s != '\0'; ++s) {
-      reserve(1);
-      buf_[used_++] = *s;
-    }
-  }
-  void reserve(std::size_t n) {
-    if (used_ + n >= buf_.size()) flush();
-  }
-  std::FILE* f_ = nullptr;
-  std::vector<char> buf_;
-  std::size_t used_ = 0;
-  bool first_ = true;
-};
 
 double cpuSeconds(clockid_t id) {
   timespec ts{};
   clock_gettime(id, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-Json poseJson(const Pose& p) {
-  const Eigen::Quaterniond q(p.R);
-  return Json::array({p.p.x(), p.p.y(), p.p.z(), q.w(), q.x(), q.y(), q.z()});
-}
-Json vec3Json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
-Json numOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-Json shapeSize(const Shape& s) {
-  switch (s.kind) {
-    case ShapeKind::kSphere: return Json::array({s.size.x()});
-    case ShapeKind::kCylinder: return Json::array({s.size.x(), s.size.y()});
-    case ShapeKind::kBox: return vec3Json(s.size);
-  }
-  return Json::array();
-}
-Json solidJson(const Shape& s, const Pose& p, const std::string& name) {
-  Json j = {{"shape", toString(s.kind)}, {"size", shapeSize(s)}, {"pose", poseJson(p)}};
-  if (!name.empty()) j["name"] = name;
-  return j;
 }
 
 /// Damped least squares on the tool pose from `q` (start-up). Returns the residual norm.
@@ -147,57 +58,6 @@ double solveToolIk(const Chain<NJ>& chain, const Vec3& p, const Mat3& R, Eigen::
     q += J.transpose() * A.ldlt().solve(e);
   }
   return err;
-}
-
-/// The scene at one instant: every solid that can be seen or touched.
-struct SceneNow {
-  std::vector<PlacedSolid> solids;  ///< static + visible moving + hand (hand last when present)
-  bool hand_present = false;
-  Vec3 hand = Vec3::Zero();
-};
-
-class World {
- public:
-  World(const Scenario& s, const Pose& object0, const Shape& object_shape, const Pose& object_local)
-      : s_(s), object0_(object0), object_shape_(object_shape), object_local_(object_local) {}
-
-  [[nodiscard]] Pose object(double t) const { return objectPoseAt(object0_, s_.object_moves, t); }
-  [[nodiscard]] PlacedSolid objectSolid(double t) const {
-    return {object_shape_, object(t) * object_local_, s_.cloud.include_object, false};
-  }
-
-  void at(double t, SceneNow& out) const {
-    out.solids.clear();
-    for (const SceneSolid& so : s_.solids) out.solids.push_back({so.shape, so.pose, so.in_cloud, false});
-    for (const MovingSolid& m : s_.obstacles) {
-      if (!visibleAt(m, t)) continue;
-      out.solids.push_back({m.shape, Pose{m.R, pathPosition(m.path, t)}, m.in_cloud, m.on_skin});
-    }
-    out.hand_present = false;
-    if (s_.hand && visibleAt(*s_.hand, t)) {
-      out.hand = pathPosition(s_.hand->path, t);
-      out.hand_present = true;
-      out.solids.push_back({s_.hand->shape, Pose{Mat3::Identity(), out.hand}, s_.hand->in_cloud, true});
-    }
-  }
-
- private:
-  const Scenario& s_;
-  Pose object0_;
-  Shape object_shape_;
-  Pose object_local_;
-};
-
-std::string faultList(std::uint32_t faults, std::vector<std::string>& out) {
-  std::string all;
-  for (int b = 0; b < firmware::fw_fault::kCount; ++b) {
-    const std::uint32_t bit = 1u << static_cast<unsigned>(b);
-    if ((faults & bit) != 0u) {
-      out.emplace_back(firmware::fwFaultText(bit));
-      all += (all.empty() ? "" : ", ") + out.back();
-    }
-  }
-  return all;
 }
 
 template <class D>
@@ -790,96 +650,13 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   res.skin_rows_max = skin_rows_max;
   res.cloud_frames = cloud_frames;
   res.cloud_points = static_cast<int>(cloud.size());
-
-  // Expectations.
   const Expected& ex = sc.expected;
-  if (ex.outcome == Outcome::kGoalReached) {
-    if (!res.goal_reached) {
-      res.unmet.push_back("outcome: expected goal_reached, the run ended in " + res.final_state +
-                          (res.faults.empty() ? "" : " (faults: " + fault_text + ")"));
-    } else if (ex.max_time_s && *res.time_to_goal_s > *ex.max_time_s) {
-      res.unmet.push_back("time: goal reached at " + std::to_string(*res.time_to_goal_s) + " s, expected by " +
-                          std::to_string(*ex.max_time_s) + " s");
-    }
-    if (!res.faults.empty() && res.goal_reached) {
-      res.unmet.push_back("faults: expected none, got " + fault_text);
-    }
-  } else {
-    if (app.state() != firmware::SupervisorState::kStopped || app.faults() == 0u) {
-      res.unmet.push_back("outcome: expected safe_stop, the run ended in " + res.final_state);
-    } else if (ex.max_time_s && *res.time_to_stop_s > *ex.max_time_s) {
-      res.unmet.push_back("time: safe stop at " + std::to_string(*res.time_to_stop_s) + " s, expected by " +
-                          std::to_string(*ex.max_time_s) + " s");
-    }
-    for (const std::string& f : ex.faults) {
-      if (std::find(res.faults.begin(), res.faults.end(), f) == res.faults.end()) {
-        res.unmet.push_back("faults: expected '" + f + "' among the reasons");
-      }
-    }
-  }
-  if (!ex.hold_reason.empty() && res.hold_reason != ex.hold_reason) {
-    res.unmet.push_back("hold_reason: expected '" + ex.hold_reason + "', got '" + res.hold_reason + "'");
-  }
-  if (ex.min_clearance_m && !(res.min_clearance_m >= *ex.min_clearance_m)) {
-    res.unmet.push_back("min_clearance: " + std::to_string(res.min_clearance_m) + " m, expected >= " +
-                        std::to_string(*ex.min_clearance_m) + " m");
-  }
-  res.expected_met = res.unmet.empty();
-
-  Json metrics = {
-      {"scenario", sc.name},
-      {"goal_reached", res.goal_reached},
-      {"time_to_goal_s", res.time_to_goal_s ? Json(*res.time_to_goal_s) : Json(nullptr)},
-      {"time_to_stop_s", res.time_to_stop_s ? Json(*res.time_to_stop_s) : Json(nullptr)},
-      {"final_position_error_m", res.final_position_error_m},
-      {"final_orientation_error_rad", res.final_orientation_error_rad},
-      {"min_clearance_m", numOrNull(res.min_clearance_m)},
-      {"max_joint_velocity_ratio", res.max_joint_velocity_ratio},
-      {"qp_fallbacks", res.qp_fallbacks},
-      {"max_chi_lm", res.max_chi_lm},
-      {"stall_events", res.stall_events},
-      {"hold_reason", res.hold_reason},
-      {"cycles", res.cycles},
-      {"max_step_us", res.max_step_us},
-      {"faults", res.faults},
-      {"final_state", res.final_state},
-      {"expected_met", res.expected_met},
-      {"unmet", res.unmet},
-      {"sim_time_s", res.sim_time_s},
-      {"wall_time_s", res.wall_time_s},
-      {"real_time_factor", res.real_time_factor},
-      {"cpu_time_s", res.cpu_time_s},
-      {"main_thread_cpu_s", res.main_thread_cpu_s},
-      {"real_time_factor_cpu", res.cpu_time_s > 0.0 ? res.sim_time_s / res.cpu_time_s : 0.0},
-      {"skin_frames_sent", res.skin_frames_sent},
-      {"min_skin_distance_true_m", numOrNull(res.min_skin_true_m)},
-      {"min_skin_distance_controller_m", numOrNull(res.min_skin_controller_m)},
-      {"cloud_frames", res.cloud_frames},
-      {"cloud_points", res.cloud_points},
-      {"overruns", app.stats().overruns},
-  };
+  checkExpectations(ex, app.state() == firmware::SupervisorState::kStopped && app.faults() != 0u, fault_text, res);
+  const Json metrics = metricsJson(res, app.stats().overruns);
   res.metrics_json = metrics.dump(2) + "\n";
 
   // Report data (docs/report-data.md).
-  Json scene;
-  scene["object"] = solidJson(object_shape, object0 * object_local, "");
-  scene["object"].erase("name");
-  scene["boxes"] = Json::array();
-  scene["spheres"] = Json::array();
-  for (const SceneSolid& so : sc.solids) {
-    if (so.shape.kind == ShapeKind::kBox) {
-      scene["boxes"].push_back({{"size", shapeSize(so.shape)}, {"pose", poseJson(so.pose)}, {"name", so.name}});
-    } else {
-      scene["spheres"].push_back(solidJson(so.shape, so.pose, so.name));
-    }
-  }
-  Json cl = Json::array();
-  const std::size_t stride = std::max<std::size_t>(1, (first_cloud.size() + 19999) / 20000);
-  for (std::size_t i = 0; i < first_cloud.size(); i += stride) {
-    const Vec3& p = first_cloud[i];
-    cl.push_back(Json::array({std::round(p.x() * 1e5) / 1e5, std::round(p.y() * 1e5) / 1e5, std::round(p.z() * 1e5) / 1e5}));
-  }
-  scene["cloud"] = cl;
+  Json scene = sceneJson(sc, object_shape, object0 * object_local, first_cloud);
   Json mf = Json::array();
   {
     const auto& m = ctl.manifold();
@@ -907,13 +684,10 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   plots["chi_lm"] = p_lm;
   plots["chi_N"] = p_n;
   plots["chi_B"] = p_b;
-  Json expected = {{"outcome", toString(ex.outcome)},
-                   {"min_clearance_m", ex.min_clearance_m ? Json(*ex.min_clearance_m) : Json(nullptr)},
-                   {"max_time_s", ex.max_time_s ? Json(*ex.max_time_s) : Json(nullptr)}};
   Json report = {{"version", 1},
                  {"scenario", sc.name},
                  {"description", sc.description},
-                 {"expected", expected},
+                 {"expected", expectedJson(ex)},
                  {"metrics", metrics},
                  {"dims", {{"joints", kJ}, {"M", kM}, {"H", kH}, {"tool_dof", tool_dof_names}}},
                  {"scene", scene},
@@ -921,20 +695,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
                  {"plots", plots}};
   res.report_data_json = report.dump() + "\n";
   static_cast<void>(dof_names_first);
-  if (files) {
-    for (const auto& [name, text] : {std::pair<std::string, const std::string*>{"metrics.json", &res.metrics_json},
-                                     std::pair<std::string, const std::string*>{"report_data.json", &res.report_data_json}}) {
-      std::FILE* f = std::fopen((dir + name).c_str(), "wb");
-      if (f == nullptr) throw config::ConfigError(dir + name, 0, "cannot create the file");
-      const bool written = std::fwrite(text->data(), 1, text->size(), f) == text->size();
-      if (std::fclose(f) != 0 || !written) throw config::ConfigError(dir + name, 0, "write failed (disk full?)");
-    }
-    try {
-      writeReport(dir + "report.html", res.report_data_json);
-    } catch (const std::runtime_error& e) {
-      throw config::ConfigError(dir + "report.html", 0, e.what());
-    }
-  }
+  if (files) writeRunFiles(dir, res);
 }
 
 }  // namespace
