@@ -8,14 +8,12 @@
 #include <set>
 
 #include "ramo/sim/campaign.hpp"
+#include "run_outcome.hpp"  // Json, numOrNull
 
 namespace ramo::sim {
 
 namespace {
 
-using Json = nlohmann::json;
-
-Json numOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 Json optOrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 std::string num(double v) {
