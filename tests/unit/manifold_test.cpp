@@ -332,7 +332,7 @@ TEST(UserSurface, WorksWithTheGenericManifold) {
   }
   NonlinearBounds nb;
   surfaceNonlinearBounds(m.surface, 0, 0, nb);
-  EXPECT_EQ(nb.count, 0);
+  EXPECT_EQ(nb.size(), 0u);
 }
 
 TEST(ToolDofs, PresetsAndNames) {
