@@ -27,9 +27,7 @@ std::string resolve(const std::string& dir, const std::string& path) {
 
 hal::SendResult CaptureBus::send(const hal::CanFrame& frame) {
   const hal::SendResult r = inner_.send(frame);
-  if (n_ < kCapacity) {
-    frames_[n_++] = frame;
-  } else {
+  if (!frames_.push_back(frame)) {
     ++dropped_;
     ++overflow_;
   }
@@ -244,8 +242,8 @@ std::string framesOnly(std::string_view stream) {
 
 // ---- replay ---------------------------------------------------------------------------------
 
-std::size_t sessionToolDofs(const SessionManifest& m) {
-  return config::loadTaskDescription(m.task_file).manifold.tool.size();
+config::Deployment sessionDeployment(const SessionManifest& m) {
+  return config::deploymentOf(config::loadTaskDescription(m.task_file));
 }
 
 template <class D>
