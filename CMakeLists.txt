@@ -18,6 +18,7 @@ set(RAMO_MARCH "" CACHE STRING "Value for -march= on the release build (e.g. x86
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RamoCompileOptions)
+include(RamoCheckListedSources)  # a .cpp or test fragment in no list is refused at configure
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(ccd REQUIRED)

@@ -23,6 +23,7 @@ endif()
 
 set(RAMO_CONFIG_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/bus_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/deployment.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/file_check.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model_loader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pcd_reader.cpp

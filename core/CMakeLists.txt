@@ -3,6 +3,8 @@
 # added here. One folder per area: qp/, trajectory/, ...
 set(RAMO_CORE_SOURCES
   src/chain.cpp
+  src/chain_status.cpp
+  src/collision/cloud_build_status.cpp
   src/collision/cloud_index.cpp
   src/collision/convex.cpp
   src/controller/controller_gripper.cpp
@@ -11,6 +13,7 @@ set(RAMO_CORE_SOURCES
   src/controller/controller_suction7.cpp
   src/controller/faults.cpp
   src/manifold/manifold.cpp
+  src/manifold/manifold_status.cpp
   src/manifold/normal_frame.cpp
   src/manifold/surfaces.cpp
   src/qp/qp_builder.cpp
@@ -19,7 +22,8 @@ set(RAMO_CORE_SOURCES
   src/qp/qp_solver_8.cpp
   src/qp/qp_status.cpp
   src/trajectory/instantiations.cpp
-  src/trajectory/orientation_profile.cpp)
+  src/trajectory/orientation_profile.cpp
+  src/trajectory/trajectory_status.cpp)
 list(TRANSFORM RAMO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 # Controller<Suction7Dims> (the 7-joint deployment) is the costliest file of the build (~75 s
 # of CPU) and no test, CLI or firmware steps it. The release preset builds it (so it stays

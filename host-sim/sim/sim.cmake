@@ -4,6 +4,7 @@ set(RAMO_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/campaign.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/campaign_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/campaign_summary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/run_outcome.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/scenario.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/simulator.cpp)
