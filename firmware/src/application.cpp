@@ -215,7 +215,9 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
     const hal::SkinDecoder& sd = *skins_[static_cast<std::size_t>(skin_bus_)];
     for (int i = 0; i < task_->config.skin_count; ++i) {
       const hal::SkinCellReading r = sd.cell(static_cast<std::size_t>(i), cycle_);
-      in_.skin[static_cast<std::size_t>(i)] = {r.valid() ? r.distance_m : std::numeric_limits<double>::infinity(), r.valid()};
+      // The sample's age dates it for the controller's estimate of the person's speed.
+      in_.skin[static_cast<std::size_t>(i)] = {r.valid() ? r.distance_m : std::numeric_limits<double>::infinity(), r.valid(),
+                                               static_cast<double>(r.age_cycles) * dt_};
     }
   }
 

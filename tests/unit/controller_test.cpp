@@ -185,42 +185,102 @@ TEST(Controller, MovingObstacleOnTheToolHoldsTheApproachThenItResumes) {
   EXPECT_TRUE(reached) << "approach did not resume; s " << out.chi[0] << " err " << out.goal_position_error;
 }
 
-TEST(Controller, SkinCellNearAHandMakesTheLinkRetreat) {
-  auto cfg = test::suctionConfig();
-  cfg.skin_count = 1;
-  cfg.skin[0].body = 6;  // on the last link, sensing along the tool's -x
-  cfg.skin[0].offset.R = so3::rotY(-1.5707963267948966);
-  cfg.skin[0].influence = 0.15;
-  cfg.skin[0].stop_distance = 0.05;
-  auto c = test::makeSuctionController(cfg);
-  const VecJ q = test::nominalQ();
-  const Pose object = test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0);
-  Inputs in = startInputs(*c, q, object);
-  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+/// The suction controller with one skin cell on the last link (sensing along the tool's -x),
+/// started and stepped until the approach runs at full path speed.
+struct SkinRig {
+  SuctionController::Config cfg = test::suctionConfig();
+  std::unique_ptr<SuctionController> c;
+  Inputs in;
   Outputs out;
   ChainData<6> kin;
-  // Hand at 2 cm: closer than the stop distance, so the cell must move away along -n.
-  for (int k = 0; k < 50; ++k) {
-    in.t = k * cfg.dt;
-    in.skin[0] = {0.02, true};
+  SkinRig() {
+    cfg.skin_count = 1;
+    cfg.skin[0].body = 6;
+    cfg.skin[0].offset.R = so3::rotY(-1.5707963267948966);
+    cfg.skin[0].influence = 0.15;
+    cfg.skin[0].stop_distance = 0.05;
+    c = test::makeSuctionController(cfg);
+    const VecJ q = test::nominalQ();
+    in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+    EXPECT_EQ(c->start(in), ControllerStatus::kOk);
+    // Until the path speed has ramped up (the profile's acceleration phase).
+    for (int k = 0; k < 3000 && !(out.chi_dot[0] > 0.5 * cfg.profile.v_max); ++k) step();
+  }
+  void step() {
     c->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+    in.t += cfg.dt;
+  }
+  /// The cell's speed along its sensing axis (towards the person) under the last command, m/s.
+  double cellSpeed() {
     forwardKinematics(c->chain(), kin, in.q);
     const Pose cell = kin.body[6] * cfg.skin[0].offset;
     Eigen::Matrix<double, 3, 6> Jv;
     pointJacobianLinear(kin, c->chain(), 6, cell.p, Jv);
-    const double vn = cell.R.col(2).dot(Jv * out.qd_cmd);
-    if (k > 10) {
-      EXPECT_LT(vn, 0.0) << "cycle " << k;
-    }
-    in.q = out.q_target;
-    in.qd = out.qd_cmd;
+    return cell.R.col(2).dot(Jv * out.qd_cmd);
   }
-  EXPECT_EQ(out.skin_rows, 1);
-  // A stale cell is flagged and not used.
-  in.skin[0] = {0.02, false};
-  c->step(in, out);
-  EXPECT_TRUE(out.faults.has(Fault::kSkinStale));
-  EXPECT_EQ(out.skin_rows, 0);
+};
+
+TEST(Controller, HandHeldInsideTheStopDistanceStopsTheApproachAndTheLinkRetreats) {
+  SkinRig r;
+  ASSERT_GT(r.out.chi_dot[0], 0.5 * r.cfg.profile.v_max) << "the approach should be running";
+  // A hand held 3 cm from the cell (stop distance 5 cm), sampled at 100 Hz.
+  double t_stopped = -1.0;
+  const double t0 = r.in.t;
+  for (int k = 0; k < 300; ++k) {
+    r.in.skin[0] = {0.03, true, static_cast<double>(k % 10) * r.cfg.dt};
+    r.step();
+    if (t_stopped < 0.0 && r.out.chi_dot[0] <= 1e-12) t_stopped = r.in.t - t0;
+    if (t_stopped >= 0.0) {
+      EXPECT_LE(r.out.chi_dot[0], 1e-12) << "the approach resumed at cycle " << k;
+    }
+    if (k >= 50) {
+      EXPECT_LT(r.cellSpeed(), -0.01) << "the link does not move away at cycle " << k;
+    }
+  }
+  ASSERT_GE(t_stopped, 0.0) << "sdot never reached 0";
+  EXPECT_LE(t_stopped, 0.05);
+  EXPECT_EQ(r.out.skin_rows, 1);
+  EXPECT_EQ(r.out.skin_sdot_max, 0.0);
+  // A stale cell is flagged and not used, and the approach is no longer capped by it.
+  r.in.skin[0] = {0.03, false};
+  r.step();
+  EXPECT_TRUE(r.out.faults.has(Fault::kSkinStale));
+  EXPECT_EQ(r.out.skin_rows, 0);
+  EXPECT_EQ(r.out.skin_sdot_max, std::numeric_limits<double>::infinity());
+}
+
+TEST(Controller, ApproachingHandIsMeasuredAndOutrunWithinTheAccelerationLimits) {
+  // A hand coming along the cell's axis from 14 cm at 0.2-0.6 m/s (issue 18's range), then
+  // stopping: the skin reports the distance every 10 ms, which closes by the hand's speed
+  // and by the cell's own motion towards it.
+  for (const double v_hand : {0.2, 0.4, 0.6}) {
+    SkinRig r;
+    double d = 0.14, min_d = d, max_speed = 0.0;
+    const int moving = static_cast<int>(0.12 / v_hand / r.cfg.dt);  // the hand would reach 2 cm
+    for (int k = 0; k < moving + 600; ++k) {
+      d -= ((k < moving ? v_hand : 0.0) + r.cellSpeed()) * r.cfg.dt;
+      const double sampled = k % 10 == 0 ? d : r.in.skin[0].distance;
+      r.in.skin[0] = {sampled, true, static_cast<double>(k % 10) * r.cfg.dt};
+      const VecJ qd_before = r.in.qd;
+      r.step();
+      min_d = std::min(min_d, d);
+      max_speed = std::max(max_speed, r.out.person_speed);
+      for (int j = 0; j < 6; ++j) {
+        ASSERT_LE(std::abs(r.out.qd_cmd[j] - qd_before[j]), r.cfg.joint_acceleration[j] * r.cfg.dt * (1 + 1e-9));
+      }
+      if (sampled < r.cfg.skin[0].stop_distance) {  // what the cell reported
+        EXPECT_LE(r.out.chi_dot[0], 1e-12) << "cycle " << k;
+      }
+    }
+    std::printf("hand at %.1f m/s: measured up to %.3f m/s, nearest %.4f m, at rest %.4f m\n", v_hand, max_speed, min_d, d);
+    EXPECT_NEAR(max_speed, v_hand, 0.1) << "the person's speed as the cell measured it";
+    // The speed fed forward keeps the hand out of the stop distance but for the latency of
+    // one sample; the person stopped, the link rests at the stop distance.
+    EXPECT_GT(min_d, r.cfg.skin[0].stop_distance - 2e-3) << v_hand;
+    EXPECT_NEAR(d, r.cfg.skin[0].stop_distance, 2e-3) << v_hand;
+  }
 }
 
 TEST(Controller, NonFiniteInputIsRejectedWithASafeStop) {

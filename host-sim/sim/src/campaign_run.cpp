@@ -49,6 +49,7 @@ RunRecord record(int index, std::vector<DrawnValue> drawn, const SimResult& r) {
   rec.min_clearance_m = r.min_clearance_m;
   rec.min_arm_clearance_m = r.min_arm_clearance_m;
   rec.min_arm_clearance_link = r.min_arm_clearance_link;
+  rec.min_skin_distance_m = r.min_skin_true_m;
   rec.time_to_goal_s = r.time_to_goal_s;
   rec.time_to_stop_s = r.time_to_stop_s;
   rec.final_position_error_m = r.final_position_error_m;

@@ -99,6 +99,7 @@ std::string campaignSummaryJson(const Campaign& c, const CampaignResult& r) {
                     {"min_clearance_m", numOrNull(rec.min_clearance_m)},
                     {"min_arm_clearance_m", numOrNull(rec.min_arm_clearance_m)},
                     {"min_arm_clearance_link", rec.min_arm_clearance_link},
+                    {"min_skin_distance_m", numOrNull(rec.min_skin_distance_m)},
                     {"time_to_goal_s", optOrNull(rec.time_to_goal_s)},
                     {"time_to_stop_s", optOrNull(rec.time_to_stop_s)},
                     {"final_position_error_m", numOrNull(rec.final_position_error_m)},

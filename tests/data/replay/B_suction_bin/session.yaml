@@ -4,7 +4,7 @@ name: B_suction_bin
 recorded_by: ramo sim
 task: session-task.yaml
 bus: session-bus.yaml
-cycles: 7552
+cycles: 8951
 period: 0.001
 perception_max_age: 0.6
 hold_timeout: 2

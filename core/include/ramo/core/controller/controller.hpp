@@ -58,6 +58,12 @@ struct ConstraintGains {
   double k_tool = 1.0, w_tool = 50.0;  ///< 7 tool-hull distances
   double k_traj = 8.0, w_traj = 10.0;  ///< 7 trajectory-hull distances
   double k_skin = 2.0, w_skin = 100.0; ///< 8 skin proximity (not in Table I; ours)
+  /// Skin separation (speed and separation monitoring in the spirit of ISO/TS 15066,
+  /// docs/controller.md "The skin protects people"): the protective separation distance of
+  /// a cell is S_p = stop_distance + v_h * skin_reaction_time, v_h the person's approach
+  /// speed measured by the cell. skin_reaction_time covers the skin's sample period, the
+  /// bus and the cycle (100 Hz skin: 10 ms sample + 1 frame + 1 cycle, with margin).
+  double skin_reaction_time = 0.05;   ///< s
   double regularisation = 1e-4;   ///< mu on qdot and chidot (keeps H positive definite)
   // Beyond the paper (docs/controller.md, "Robustness"):
   /// PPCA latent prior N(0, I) on chi_lm as a soft row chidot_lm = -k_prior chi_lm (w_prior),
@@ -94,6 +100,7 @@ struct SkinCellConfig {
 struct SkinReading {
   double distance = std::numeric_limits<double>::infinity();  ///< m along the cell's +z
   bool valid = false;
+  double age = 0.0;  ///< s since the sample was taken (0: this cycle); dates the person's speed
 };
 
 /// The controller's configuration (from the task YAML; start-up data).
@@ -206,6 +213,8 @@ struct ControllerOutputs {
   int distance_rows = 0;          ///< constraint-7 rows in this QP
   int distance_candidates = 0;    ///< distances within influence before the row cap
   int skin_rows = 0;
+  double skin_sdot_max = std::numeric_limits<double>::infinity();  ///< 1/s, the skin's cap on sdot (inf: none)
+  double person_speed = 0.0;      ///< m/s, the fastest approach of a person measured by a cell
   int qp_variables = 0, qp_rows = 0;
   int active_constraints = 0;     ///< QP active set size
   qp::QpStatus qp_status = qp::QpStatus::kOptimal;
@@ -393,6 +402,15 @@ class Controller {
     double rate = 0.0;  ///< m/s
   };
   std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres)> tracks_{};
+  /// Per skin cell: the last sample (its time and distance) and the filtered approach speed
+  /// of the person it senses.
+  struct SkinTrack {
+    double t = 0.0, distance = 0.0;
+    double speed = 0.0;  ///< m/s, >= 0
+    bool valid = false;
+  };
+  std::array<SkinTrack, static_cast<std::size_t>(D::kSkinCells)> skin_tracks_{};
+  double skinSeparation(int cell, const Inputs& in, const RowV& row);
 
   // Per-cycle scratch.
   ChainData<kJ> kin_;

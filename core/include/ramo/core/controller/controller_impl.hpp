@@ -185,6 +185,7 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   expected_progress_ = 0.0;
   stalled_ = false;
   for (SphereTrack& tr : tracks_) tr = SphereTrack{};
+  for (SkinTrack& tr : skin_tracks_) tr = SkinTrack{};
   last_object_ = in.object;
   last_object_step_ = 0;
   have_object_ = true;
@@ -279,6 +280,34 @@ double Controller<D>::trackSphere(int sphere, const Inputs& in, const collision:
     tr.valid = true;
   }
   return std::min(tr.rate + config_.obstacle_rate_deadband, 0.0);
+}
+
+template <class D>
+double Controller<D>::skinSeparation(int cell, const Inputs& in, const RowV& row) {
+  // The person's approach speed from the cell's successive samples: the distance closes at
+  // v_h + n' v_cell, the cell's own speed towards the person taken from the measured joint
+  // speeds (row = n' J_cell). Dated by the sample's age (a sample repeated over cycles is
+  // one sample), filtered per sample, never negative (a receding person gives no credit)
+  // and limited to 2 m/s, the hand speed ISO 13855 assumes; a gap over 0.25 s restarts it.
+  constexpr double kFilter = 0.5, kSpeedMax = 2.0, kGapMax = 0.25;
+  const SkinReading& rd = in.skin[static_cast<std::size_t>(cell)];
+  SkinTrack& tr = skin_tracks_[static_cast<std::size_t>(cell)];
+  const double t = in.t - rd.age;
+  if (!tr.valid) {
+    tr = SkinTrack{t, rd.distance, 0.0, true};
+  } else if (t > tr.t + 0.5 * config_.dt) {
+    const double gap = t - tr.t;
+    if (gap < kGapMax) {
+      const double own = row.template head<kJ>().dot(in.qd);
+      const double raw = std::clamp(-(rd.distance - tr.distance) / gap - own, 0.0, kSpeedMax);
+      tr.speed += kFilter * (raw - tr.speed);
+    } else {
+      tr.speed = 0.0;
+    }
+    tr.t = t;
+    tr.distance = rd.distance;
+  }
+  return tr.speed;
 }
 
 template <class D>
@@ -419,8 +448,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.stalled = false;
   out.distance_rows = out.distance_candidates = out.skin_rows = 0;
   out.qp_iterations = 0;
-  out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = std::numeric_limits<double>::infinity();
-  out.obstacle_rate = out.sigma_min = out.damping = 0.0;
+  out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = out.skin_sdot_max =
+      std::numeric_limits<double>::infinity();
+  out.obstacle_rate = out.sigma_min = out.damping = out.person_speed = 0.0;
   build_error_ = qp::BuildStatus::kOk;
   if (!started_) {
     out.faults.set(Fault::kNotStarted);
@@ -645,28 +675,55 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   lap(out.timing.distances);
   if (std::min(min_tool_, min_traj_) < config_.d_th) out.faults.set(Fault::kClearance);
 
-  // 8: skin proximity: n' v_cell <= k_skin (d - d_stop) for every cell within its influence.
+  // 8: the skin, speed and separation monitoring in the spirit of ISO/TS 15066 (docs/controller.md
+  // "The skin protects people"). For every cell within its influence, with S_p its protective
+  // separation distance (stop distance + the person's approach speed v_h times the reaction
+  // time): the cell point's speed towards the person n' v_cell <= k_skin (d - S_p) - v_h, so
+  // that d stays above S_p however fast the person comes (v_h fed forward, as the obstacle's
+  // rate for the tool); below S_p the bound is negative, the link retreats, and the row's
+  // weight rises to w_safe as the tool hull's does. The approach itself slows: sdot <= v_max
+  // (d - S_p) / (influence - S_p), i.e. 0 at S_p and below (held, not pushed back: a
+  // retreat along the path would be a guess about where the person is).
+  double sdot_cap = qp::kInf;
   for (int c = 0; c < config_.skin_count; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const SkinReading& rd = in.skin[k];
     const SkinCellConfig& cell = config_.skin[k];
     if (!rd.valid) {
       out.faults.set(Fault::kSkinStale);
+      skin_tracks_[k] = SkinTrack{};
       continue;
     }
     out.min_skin_distance = std::min(out.min_skin_distance, rd.distance);
-    if (rd.distance >= cell.influence) continue;
+    if (rd.distance >= cell.influence) {
+      skin_tracks_[k] = SkinTrack{};
+      continue;
+    }
     const Pose frame = kin_.body[static_cast<std::size_t>(cell.body)] * cell.offset;
     Eigen::Matrix<double, 3, kJ> Jv;
     pointJacobianLinear(kin_, chain_, cell.body, frame.p, Jv);
     row.setZero();
     row.template head<kJ>() = frame.R.col(2).transpose() * Jv;
-    const qp::BuildStatus st = b.addSoftInequality(row, -qp::kInf, g.k_skin * (rd.distance - cell.stop_distance), g.w_skin);
+    const double v_h = skinSeparation(c, in, row);
+    const double s_p = cell.stop_distance + v_h * g.skin_reaction_time;
+    out.person_speed = std::max(out.person_speed, v_h);
+    double w = g.w_skin;
+    if (rd.distance < s_p) w = g.w_safe;
+    const qp::BuildStatus st = b.addSoftInequality(row, -qp::kInf, g.k_skin * (rd.distance - s_p) - v_h, w);
     status(st, out);
     if (st == qp::BuildStatus::kOk) {
       ++out.skin_rows;
       logRow(RowFamily::kSkin, rd.distance, g.k_skin, row);
     }
+    const double span = cell.influence - s_p;
+    const double f = span > 0.0 ? std::clamp((rd.distance - s_p) / span, 0.0, 1.0) : 0.0;
+    sdot_cap = std::min(sdot_cap, f * config_.profile.v_max);
+  }
+  if (sdot_cap < qp::kInf) {
+    out.skin_sdot_max = sdot_cap;
+    status(b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt),
+                       std::min({config_.profile.v_max, (1.0 - s) / dt, sdot_cap})),
+           out);
   }
 
   status(b.finish(), out);

@@ -121,6 +121,7 @@ struct RunRecord {
   double min_clearance_m = 0.0;
   double min_arm_clearance_m = 0.0;   ///< the arm's link capsules (measured, not judged)
   std::string min_arm_clearance_link;
+  double min_skin_distance_m = 0.0;   ///< nearest the skin cells measured anything (ground truth; inf: nothing seen)
   std::optional<double> time_to_goal_s, time_to_stop_s;
   double final_position_error_m = 0.0, final_orientation_error_rad = 0.0;
   double max_chi_lm = 0.0;     ///< max |chi_lm,i| (PPCA prior units: the latent prior is N(0, I))
