@@ -185,7 +185,8 @@ TaskDescription loadTaskDescription(const std::string& path) {
                              {"k_prior", &g.k_prior}, {"w_prior", &g.w_prior}, {"latent_bound", &g.latent_bound},
                              {"k_safe", &g.k_safe},  {"w_safe", &g.w_safe},  {"safe_fraction", &g.safe_fraction},
                              {"damping_max", &g.damping_max}, {"damping_zone", &g.damping_zone},
-                             {"orientation_floor", &g.orientation_floor}, {"skin_reaction_time", &g.skin_reaction_time}};
+                             {"orientation_floor", &g.orientation_floor}, {"skin_reaction_time", &g.skin_reaction_time},
+                             {"k_limit", &g.k_limit}, {"w_limit", &g.w_limit}, {"limit_zone", &g.limit_zone}};
     std::vector<std::string> keys;
     for (const Entry& e : entries) keys.emplace_back(e.key);
     P.allowKeys(n, keys, "gains");
@@ -194,7 +195,7 @@ TaskDescription loadTaskDescription(const std::string& path) {
       // k5 is the only gain the paper sets to 0 (eq. 13 has no feedback term).
       const std::string key = e.key, what = "gains." + key;
       const bool may_be_zero = key == "k5" || key == "w_prior" || key == "damping_max" || key == "safe_fraction" ||
-                                key == "orientation_floor" || key == "skin_reaction_time";
+                                key == "orientation_floor" || key == "skin_reaction_time" || key == "limit_zone";
       *e.value = may_be_zero ? P.nonNegative(n[e.key], what) : P.positive(n[e.key], what);
       if (key == "latent_bound") {
         *e.value = P.within(n[e.key], what, 0.5, 10.0, "PPCA prior standard deviations: below 0.5 the path can hardly adapt, "
@@ -209,6 +210,8 @@ TaskDescription loadTaskDescription(const std::string& path) {
       } else if (key == "skin_reaction_time") {
         *e.value = P.within(n[e.key], what + " (s)", 0.0, 0.5,
                             "the skin's sample period, bus and cycle: above 0.5 s a person walks 0.8 m before the arm reacts");
+      } else if (key == "limit_zone") {
+        *e.value = P.within(n[e.key], what + " (rad)", 0.0, 1.0, "a zone near a joint's position limit (0: no damper)");
       } else if (key == "regularisation") {
         *e.value = P.within(n[e.key], what, 1e-12, 1.0, "a regularisation keeps H positive definite; above 1 it outweighs the task");
       } else if (key[0] == 'k') {

@@ -1,14 +1,16 @@
-# Use case A's grasp with the cylinder pushed 5.8 cm towards the robot and turned by -0.385 rad
-# early in the approach (2.6 s): C_object_moves run 88, one of the five misses left after the
-# orientation yields at the singularity (docs/controller.md, "Orientation yields at a
-# singularity"). The remaining path needs the wrist centre inside the UR10e's shoulder-
-# singular cylinder even with the tool tilted: the stall monitor holds the approach, the
-# supervisor names the cause, and blocked_timeout turns it into a safe stop (tests/unit/sim.cmake).
+# Use case A's grasp with the cylinder pushed 32 cm towards the robot (to x = 0.30 m, off the
+# table's edge: the simulator has no gravity) and turned by -0.385 rad early in the approach
+# (2.6 s). The grasp then needs the wrist centre near the UR10e's base axis, inside its
+# shoulder-singular cylinder: the approach creeps (goal error 8 -> 3 mm over 4 s, sigma_min
+# 0.02), the stall monitor holds it, the supervisor names the cause, and blocked_timeout turns
+# it into a safe stop (tests/unit/sim.cmake). Until session 10 this file moved the cylinder
+# only 5.8 cm (C_object_moves run 88); the selective damping and the demand off the lost
+# direction (docs/controller.md) now reach that goal, so it no longer showed a block.
 name: sim_blocked_singularity
 task: ../../config/tasks/gripper_cylinder.yaml
 bus: ../../config/buses/ur10e_3bus.yaml
 deployment: gripper
-duration: 14.0
+duration: 25.0
 blocked_timeout: 1.0
 initial:
   tool_position: [0.324, -0.232, 0.438]
@@ -18,7 +20,7 @@ plant:
   drive_lag: 0.003
 object:
   moves:
-    - {t: 2.613, duration: 0.684, pose: {position: [0.5778, 0.0338, 0.15], rpy: [0.0, 0.0, -0.385]}}
+    - {t: 2.613, duration: 0.684, pose: {position: [0.30, 0.0338, 0.15], rpy: [0.0, 0.0, -0.385]}}
 scene:
   boxes:
     - {name: table, size: [0.6, 0.8, 0.05], position: [0.75, 0.0, 0.125]}

@@ -147,8 +147,41 @@ TEST_P(Adversarial, TwoRunsAreBitIdentical) {
 INSTANTIATE_TEST_SUITE_P(Cases, Adversarial, ::testing::ValuesIn(kFloors),
                          [](const ::testing::TestParamInfo<Floor>& i) { return std::string(adv::caseName(i.param.kind)); });
 
-TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBounds) {
+/// Without the joint-limit damper (gains.limit_zone = 0): the goal-at-bound tests below are
+/// about the hard stoppable bounds of row 8 and the stops beneath the damper, which keeps a
+/// joint limit_margin (0.1 rad) off its limit and so would never let the joint reach it.
+adv::Config withoutLimitDamper(adv::Config cfg) {
+  cfg.gains.limit_zone = 0.0;
+  return cfg;
+}
+
+TEST(AdversarialGoalAtBound, TheLimitDamperHoldsTheJointOffItsLimit) {
   auto sc = adv::makeScenario(adv::Case::kGoalAtBound, loggingConfig());
+  const auto& chain = sc->controller->chain();
+  const double margin = sc->controller->config().gains.limit_margin;
+  const double start_margin = sc->inputs.q[0] - chain.lower[0];
+  double min_margin = 1e9;
+  int limit_fault = 0;
+  adv::Outputs last;
+  adv::runScenario(*sc, kCycles, [&](int, const adv::Outputs& out, const adv::CycleFigures&) {
+    min_margin = std::min(min_margin, sc->inputs.q[0] - chain.lower[0]);
+    if (out.faults.has(Fault::kJointLimit)) ++limit_fault;
+    last = out;
+  });
+  const double end_margin = sc->inputs.q[0] - chain.lower[0];
+  // The case starts the base joint inside the damper's margin, pressed towards its limit by a
+  // goal behind it: the soft damper (k_limit 2 /s) lets it no nearer and asks it back out.
+  ASSERT_LT(start_margin, margin) << "the case no longer starts inside the margin: no test";
+  EXPECT_GE(min_margin, start_margin - 1e-4) << "the damper let the base joint move onto its limit";
+  EXPECT_GT(end_margin, start_margin) << "the damper did not ask the joint back out of its margin";
+  EXPECT_EQ(limit_fault, 0);
+  EXPECT_FALSE(last.fallback);
+  std::printf("goal_at_bound with the damper: base joint %.4f rad off its limit at the start, %.4f at least, %.4f at the end "
+              "(margin %.2f)\n", start_margin, min_margin, end_margin, margin);
+}
+
+TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBounds) {
+  auto sc = adv::makeScenario(adv::Case::kGoalAtBound, withoutLimitDamper(loggingConfig()));
   const auto& chain = sc->controller->chain();
   const auto& b = sc->controller->manifold().bounds;
   int pressed_joint = 0, am_at_bound = 0, limit_fault = 0;
@@ -183,7 +216,7 @@ TEST(AdversarialGoalAtBound, JointAndManifoldCoordinatesArePressedAgainstTheirBo
 // limit-aware stop keeps every joint within its limits (rounding only) and brakes within
 // the acceleration limit.
 TEST(AdversarialGoalAtBound, FallbackStopNearTheJointLimitStaysInside) {
-  auto sc = adv::makeScenario(adv::Case::kGoalAtBound, test::suctionConfig());
+  auto sc = adv::makeScenario(adv::Case::kGoalAtBound, withoutLimitDamper(test::suctionConfig()));
   const auto& chain = sc->controller->chain();
   const adv::Config& cfg = sc->controller->config();
   const double dt = cfg.dt;

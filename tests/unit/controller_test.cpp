@@ -5,6 +5,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <vector>
 
 #include "../support/controller_fixture.hpp"
 
@@ -183,6 +185,62 @@ TEST(Controller, MovingObstacleOnTheToolHoldsTheApproachThenItResumes) {
   EXPECT_LT(s_at_block - s_before, 0.5 * 0.3 * 1.9) << "s went from " << s_before << " to " << s_at_block;
   EXPECT_LT(sdot_blocked, 0.05);
   EXPECT_TRUE(reached) << "approach did not resume; s " << out.chi[0] << " err " << out.goal_position_error;
+}
+
+TEST(Controller, ObstacleClosingOnTheToolMakesThePathRunBackAndStaticOnesDoNot) {
+  // A 3 cm sphere seen as a point cloud (30 Hz frames, stamped) beside the tool: at rest for
+  // 0.5 s, then coming at the tool at 0.15 m/s across the approach. At rest it must not make
+  // the approach retreat (its apparent rate is 0); closing, s must run back (docs/controller.md
+  // "Retreat") and the hull must stay out of contact.
+  auto c = test::makeSuctionController();
+  const auto& cfg = c->config();
+  const VecJ q = test::nominalQ();
+  Inputs in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+  ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+  Outputs out;
+  ChainData<6> kin;
+  for (int k = 0; k < 250; ++k) {  // 1 s: the approach runs
+    in.t = k * cfg.dt;
+    c->step(in, out);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+  }
+  ASSERT_GT(out.chi_dot[0], 0.1);
+  forwardKinematics(c->chain(), kin, in.q);
+  const Vec3 side = kin.tool.R.col(0), aim = kin.tool * Vec3(0, 0, -0.07);  // the second hull sphere
+  const double r_obs = 0.03;
+  auto cloud = std::make_unique<collision::CloudIndex<SuctionDims::kCloudCapacity>>();
+  std::vector<Vec3> pts(400);
+  double min_clearance = 1e9, min_sdot_static = 1e9, min_sdot_closing = 1e9;
+  Vec3 centre = aim + side * 0.16;
+  const double t0 = in.t;
+  for (int k = 0; k < 500; ++k) {  // 2 s at 4 ms
+    in.t = t0 + k * cfg.dt;
+    const double t = in.t - t0;
+    if (t > 0.5) centre = aim + side * std::max(0.16 - 0.15 * (t - 0.5), 0.0);
+    if (k % 8 == 0) {  // a frame every 32 ms, a Fibonacci sphere of 400 samples (5 mm apart)
+      for (int i = 0; i < 400; ++i) {
+        const double z = 1.0 - (2.0 * i + 1.0) / 400.0, phi = 2.399963229728653 * i, r = std::sqrt(1.0 - z * z);
+        pts[static_cast<std::size_t>(i)] = centre + r_obs * Vec3(r * std::cos(phi), r * std::sin(phi), z);
+      }
+      ASSERT_EQ(cloud->build(pts.data(), 400), collision::CloudBuildStatus::kOk);
+      cloud->setStamp(static_cast<std::uint64_t>(std::llround(in.t * 1e9)));
+    }
+    in.cloud = cloud.get();
+    c->step(in, out);
+    (t < 0.5 ? min_sdot_static : min_sdot_closing) = std::min(t < 0.5 ? min_sdot_static : min_sdot_closing, out.chi_dot[0]);
+    in.q = out.q_target;
+    in.qd = out.qd_cmd;
+    forwardKinematics(c->chain(), kin, in.q);
+    for (int h = 0; h < cfg.tool_hull.count; ++h) {
+      const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(h)];
+      min_clearance = std::min(min_clearance, (kin.tool * sp.centre - centre).norm() - sp.radius - r_obs);
+    }
+  }
+  EXPECT_GE(min_sdot_static, 0.0) << "a static obstacle made the path run back";
+  EXPECT_LT(min_sdot_closing, -0.05) << "the path did not run back from the closing obstacle";
+  EXPECT_GT(min_clearance, 0.0) << "the hull touched the obstacle";
+  std::printf("closing at 0.15 m/s: sdot down to %.3f /s, clearance down to %.4f m\n", min_sdot_closing, min_clearance);
 }
 
 /// The suction controller with one skin cell on the last link (sensing along the tool's -x),
@@ -447,7 +505,9 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
       const auto& row = log0.rows[static_cast<std::size_t>(r)];
       // Rows whose value is not a task expression e: the desired sdot, the sensed distance
       // and the damping's lambda^2.
-      if (row.family == RowFamily::kProgress || row.family == RowFamily::kSkin || row.family == RowFamily::kDamping) continue;
+      if (row.family == RowFamily::kProgress || row.family == RowFamily::kSkin || row.family == RowFamily::kDamping ||
+          row.family == RowFamily::kJointLimit)
+        continue;
       ASSERT_EQ(plus->rows[static_cast<std::size_t>(r)].family, row.family);
       const double fd = (plus->rows[static_cast<std::size_t>(r)].value - minus->rows[static_cast<std::size_t>(r)].value) /
                         (2 * h);

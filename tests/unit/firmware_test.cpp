@@ -179,7 +179,12 @@ INSTANTIATE_TEST_SUITE_P(Paths, FirmwareFault,
 TEST(FirmwareFault, DriveFaultWhileAJointBrakesOntoItsLimitStopsInsideTheLimits) {
   constexpr int kJ = 2;
   constexpr double kLower = 1.9765;  // rad: q0[2] = 2.0265 (the rig's IK start) - 0.05
-  test::FirmwareRig rig({}, nullptr, [&](config::Task<SuctionDims>& t) { t.chain.lower[kJ] = kLower; });
+  // The joint-limit damper off (limit_zone 0): it would hold the elbow 0.1 rad off the limit,
+  // and this test is about the stop beneath it.
+  test::FirmwareRig rig({}, nullptr, [&](config::Task<SuctionDims>& t) {
+    t.chain.lower[kJ] = kLower;
+    t.config.gains.limit_zone = 0.0;
+  });
   ASSERT_NEAR(rig.q0[kJ] - 0.05, kLower, 0.002) << "the rig's start moved: place the limit again";
   ASSERT_LT(rig.stepUntilState(SupervisorState::kApproach, 3000), 3000);
   const double a = rig.app->accelerationLimit()[kJ], dt = rig.app->period();
@@ -238,6 +243,7 @@ struct ElbowRun {
 ElbowRun runElbowAtATightenedLimit(const test::FirmwareRig& probe, double upper, double lag, int fault_cycle) {
   auto task = config::loadTask<SuctionDims>(test::firmwareSource("config/tasks/suction_sphere.yaml"));
   task->chain.upper[2] = upper;
+  task->config.gains.limit_zone = 0.0;  // the damper would keep the elbow off this limit: the test is about the bounds beneath it
   const config::BusConfig bus = config::loadAndCheckBusConfig(test::firmwareSource("config/buses/ur10e_3bus.yaml"));
   std::map<std::string, double> initial;
   for (std::size_t j = 0; j < probe.names.size(); ++j) initial[probe.names[j]] = probe.q0[static_cast<Eigen::Index>(j)];

@@ -4,7 +4,7 @@ name: A_gripper_cylinder_obstacle
 recorded_by: ramo sim
 task: session-task.yaml
 bus: session-bus.yaml
-cycles: 10201
+cycles: 12940
 period: 0.001
 perception_max_age: 0.6
 hold_timeout: 2

@@ -85,6 +85,13 @@ struct ConstraintGains {
   /// w6 (orientation_floor + (1 - orientation_floor)(sigma_min / damping_zone)^2); 1 turns
   /// this off (a measured choice, docs/controller.md "Orientation yields at a singularity").
   double orientation_floor = 0.01;
+  /// Joint-limit damper (session 9): within limit_zone (rad) of a position limit a joint's
+  /// speed towards it is held to k_limit * (distance to the limit), a soft inequality of
+  /// weight w_limit (above the follow rows, below the safety layer): the joint approaches
+  /// its limit exponentially instead of running onto it. 0 turns it off. The reason: the
+  /// UR elbow's limits +-pi are its folded singularity, where first-order rows cannot unfold
+  /// it (docs/controller.md "Joint limits").
+  double k_limit = 2.0, w_limit = 100.0, limit_zone = 0.3, limit_margin = 0.1;
 };
 
 /// One proximity cell of the skin: a frame on a chain body whose +z axis is the sensing
@@ -240,9 +247,10 @@ enum class RowFamily : std::uint8_t {
   kSkin,               ///< 8
   kLatentPrior,        ///< ours: chi_lm towards the PPCA prior mean 0
   kDamping,            ///< ours: singularity damping of qdot (value: lambda^2)
+  kJointLimit,         ///< ours: joint-limit damper (value: distance to the nearer limit)
 };
 /// Number of RowFamily values (keep equal to the last one + 1): sizes tables indexed by family.
-inline constexpr std::size_t kRowFamilyCount = static_cast<std::size_t>(RowFamily::kDamping) + 1;
+inline constexpr std::size_t kRowFamilyCount = static_cast<std::size_t>(RowFamily::kJointLimit) + 1;
 
 /// One row as it entered the QP: the task expression's value e, its gain k, and its
 /// Jacobian over [qdot, chidot], so that de/dt = coeffs [qdot; chidot] (tests check this
@@ -275,7 +283,7 @@ class Controller {
   /// Feature layout inside chi.
   static constexpr int kIdxS = 0, kIdxLm = 1, kIdxN = 1 + kM, kIdxB = 1 + kM + kH, kIdxAm = 1 + kM + 2 * kH;
   static_assert(kIdxAm + kAm == kF, "feature layout must match D::kFeatures");
-  static constexpr int kMaxSlacks = D::kMaxDistanceRows + D::kSkinCells;
+  static constexpr int kMaxSlacks = D::kMaxDistanceRows + D::kSkinCells + D::kJoints;  // + one damper row per joint
   static constexpr int kQpN = kV + kMaxSlacks;
   static constexpr int kQpM = kMaxSlacks + manifold::kMaxNonlinearBounds + 1;
 
@@ -315,7 +323,7 @@ class Controller {
   [[nodiscard]] const Problem& lastProblem() const { return problem_; }
   [[nodiscard]] Solver& solver() { return solver_; }
   [[nodiscard]] bool started() const { return started_; }
-  static constexpr int kLogCapacity = 16 + 2 * kH + D::kMaxDistanceRows + D::kSkinCells + manifold::kMaxNonlinearBounds + kAm + kM + kJ;
+  static constexpr int kLogCapacity = 16 + 2 * kH + D::kMaxDistanceRows + D::kSkinCells + manifold::kMaxNonlinearBounds + kAm + kM + 2 * kJ;  // kJ damping + kJ joint-limit rows
   using Log = RowLog<kV, kLogCapacity>;
   /// Rows of the last step() when config.record_rows is set.
   [[nodiscard]] const Log& rows() const { return log_; }
@@ -346,7 +354,7 @@ class Controller {
   void evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const;
   void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
   double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
-  void addDamping(double sigma, Outputs& out);
+  void addDamping(double sigma, const VecJ& v_min, Outputs& out);
   void updateStallMonitor(double v_s, Outputs& out);
   void trackObject(const Inputs& in);
   /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.

@@ -311,11 +311,14 @@ double Controller<D>::skinSeparation(int cell, const Inputs& in, const RowV& row
 }
 
 template <class D>
-void Controller<D>::addDamping(double sigma, Outputs& out) {
-  // Damped least squares in the QP (Nakamura / Chiaverini): near a singularity of the task
-  // Jacobian the follow rows would ask for unbounded joint speeds in the lost direction; a
-  // weight w6 lambda^2 on every qdot_j bounds them (the tool then lags in that direction
-  // instead of the joints swinging at their acceleration limits).
+void Controller<D>::addDamping(double sigma, const VecJ& v_min, Outputs& out) {
+  // Damped least squares in the QP, with the damping on the smallest singular value only
+  // ("numerical filtering", Maciejewski & Klein 1988; Chiaverini 1997): near a singularity the
+  // follow rows would ask for unbounded joint speed along v_min, the joint direction that
+  // moves the task least; a weight w6 lambda^2 on v_min' qdot bounds it (the tool then lags in
+  // the lost task direction). Damping every qdot_j instead also charged the motion in the
+  // well-conditioned directions, and the cheapest answer of the QP to that charge was to slow
+  // the whole path (w5 = 0.5 against w6 lambda^2 on six joints: docs/controller.md).
   const ConstraintGains& g = config_.gains;
   double lambda2 = 0.0;
   if (sigma < g.damping_zone) {
@@ -324,13 +327,10 @@ void Controller<D>::addDamping(double sigma, Outputs& out) {
   }
   out.damping = lambda2;
   if (!(lambda2 > 0.0)) return;
-  RowV row;
-  for (int j = 0; j < kJ; ++j) {
-    row.setZero();
-    row[j] = 1.0;
-    status(builder_.addSoftEquality(row, 0.0, g.w6 * lambda2), out);
-    logRow(RowFamily::kDamping, lambda2, 0.0, row);
-  }
+  RowV row = RowV::Zero();
+  row.template head<kJ>() = v_min.transpose();
+  status(builder_.addSoftEquality(row, 0.0, g.w6 * lambda2), out);
+  logRow(RowFamily::kDamping, lambda2, 0.0, row);
 }
 
 template <class D>
@@ -513,9 +513,29 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     status(b.setBounds(j, lbq[j], ubq[j]), out);
     if (in.q[j] <= chain_.lower[j] || in.q[j] >= chain_.upper[j]) out.faults.set(Fault::kJointLimit);
   }
-  // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max.
-  status(b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt), std::min(config_.profile.v_max, (1.0 - s) / dt)),
-         out);
+  // Joint-limit damper (a velocity damper, Faverjon & Tournassoud 1987): within limit_zone
+  // of a limit, qdot_j towards it <= k_limit * (distance - limit_margin), soft (w_limit):
+  // the approach becomes exponential towards the margin, and a joint inside the margin is
+  // asked back out at k_limit per unit of intrusion; the hard bounds above stay the
+  // guarantee. Without it the safety layer's cheapest escape was often to fold the UR
+  // elbow onto its limit +-pi, its singular fold, where the arm stays (A_crossing: 4 of the
+  // 5 misses ended at q3 = 3.14 with sigma_min = 0).
+  if (g.limit_zone > 0.0) {
+    for (int j = 0; j < kJ; ++j) {
+      const double to_upper = chain_.upper[j] - in.q[j], to_lower = in.q[j] - chain_.lower[j];
+      if (!(to_upper < g.limit_zone) && !(to_lower < g.limit_zone)) continue;
+      row.setZero();
+      row[j] = 1.0;
+      const double hi = to_upper < g.limit_zone ? g.k_limit * (to_upper - g.limit_margin) : qp::kInf;
+      const double lo = to_lower < g.limit_zone ? -g.k_limit * (to_lower - g.limit_margin) : -qp::kInf;
+      status(b.addSoftInequality(row, lo, hi, g.w_limit), out);
+      logRow(RowFamily::kJointLimit, std::min(to_upper, to_lower), g.k_limit, row);
+    }
+  }
+  // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max. The
+  // bound is set once below, after the safety layer and the skin may have lowered s_hi.
+  const double s_lo = std::max(-config_.profile.v_max, -s / dt);
+  double s_hi = std::min(config_.profile.v_max, (1.0 - s) / dt);
   // PPCA prior on chi_lm: hard bounds at latent_bound standard deviations (the path stays in
   // the demonstrated space) and a soft pull towards the prior mean 0.
   for (int i = 0; i < kM; ++i) {
@@ -589,15 +609,33 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   // 6: task frame follows f(s, chi_traj): position (eq. 19) and orientation (eq. 20).
   typename Chain<kJ>::Jacobian Jt;
   toolJacobian(kin_, chain_, Jt);
-  const double sigma = Eigen::JacobiSVD<typename Chain<kJ>::Jacobian>(Jt).singularValues()[std::min(6, kJ) - 1];
+  // The right singular vector of the smallest of the six task singular values is the joint
+  // direction that moves the task least: the damping acts along it alone (below).
+  const Eigen::JacobiSVD<typename Chain<kJ>::Jacobian> svd(Jt, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const int i_min = std::min(6, kJ) - 1;
+  const double sigma = svd.singularValues()[i_min];
+  const VecJ v_min = svd.matrixV().col(i_min);
   out.sigma_min = sigma;
   {
+    // The task velocity [v; w] that advancing s asks for, per unit sdot, without the part
+    // along the lost task direction u_min near a singularity (faded in with the damping):
+    // the arm cannot make that part, and left in, the cheapest way for the QP to shrink
+    // the residual it leaves was to slow the whole path (docs/controller.md).
+    Eigen::Matrix<double, 6, 1> t6;
+    t6.head<3>() = here_.position.dp_ds;
+    const Mat3 E = kin_.tool.R * here_.orientation.R.transpose();
+    t6.tail<3>() = E * here_.orientation.omega_s;
+    if (sigma < g.damping_zone) {
+      const double r = sigma / g.damping_zone;
+      const Eigen::Matrix<double, 6, 1> u = svd.matrixU().col(i_min);
+      t6 -= (1.0 - r * r) * u.dot(t6) * u;
+    }
     const Vec3 e6 = kin_.tool.p - here_.position.p;
     const Vec3 de6_dt = -frameVelocity(here_.position.p, in.object);
     for (int a = 0; a < 3; ++a) {
       row.setZero();
       row.template head<kJ>() = Jt.row(a);
-      row[kJ + kIdxS] = -here_.position.dp_ds[a];
+      row[kJ + kIdxS] = -t6[a];
       row.template segment<kTraj>(kJ + kIdxLm) = -here_.position.dp_dchi.row(a);
       status(b.addSoftEquality(row, -g.k6 * e6[a] - de6_dt[a], g.w6), out);
       logRow(RowFamily::kFollowPosition, e6[a], g.k6, row);
@@ -605,7 +643,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const Vec3 delta = so3::rotationError(kin_.tool.R, here_.orientation.R);
     const auto dd = so3::rotationErrorDerivative(kin_.tool.R, here_.orientation.R, delta);
     const Eigen::Matrix<double, 3, kJ> Jq = dd.d_omega * Jt.template bottomRows<3>();
-    const Vec3 Js = dd.d_omega_f * here_.orientation.omega_s;
+    const Vec3 Js = -(dd.d_omega * t6.tail<3>());
     const Eigen::Matrix<double, 3, kAm> Jam = dd.d_omega_f * here_.orientation.d_target * goal_.dw_dchi;
     // The goal orientation turns with the object: d(delta)/dt = d_omega_f d_target w_obj.
     const Vec3 ddelta_dt = dd.d_omega_f * (here_.orientation.d_target * object_w_);
@@ -626,7 +664,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       logRow(RowFamily::kFollowOrientation, delta[a], g.k6, row);
     }
   }
-  addDamping(sigma, out);
+  addDamping(sigma, v_min, out);
 
   std::int64_t build_before = 0;
   lap(build_before);
@@ -646,6 +684,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     });
     std::sort(order_.begin(), order_.begin() + keep);
   }
+  // Retreat along the path (below): how urgently a closing obstacle asks for it, 0..1.
+  constexpr double kRetreatHorizon = 0.5;  // s
+  double retreat = 0.0;
   for (int i = 0; i < keep; ++i) {
     const DistanceCandidate& c = candidates_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
     const double k = c.tool ? g.k_tool : g.k_traj;
@@ -661,6 +702,11 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
         w = g.w_tool + a * (g.w_safe - g.w_tool);
       }
       out.obstacle_rate = std::min(out.obstacle_rate, c.rate);
+      if (c.rate < 0.0) {
+        // Time to contact at d_safe at the closing rate, against the retreat horizon.
+        const double ttc = std::max(c.distance - d_safe, 0.0) / -c.rate;
+        retreat = std::max(retreat, std::clamp(1.0 - ttc / kRetreatHorizon, 0.0, 1.0));
+      }
     }
     if (!c.tool) lower -= c.rate;
     const qp::BuildStatus st = b.addSoftInequality(c.row, lower, qp::kInf, w);
@@ -669,6 +715,15 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       ++out.distance_rows;
       logRow(c.tool ? RowFamily::kToolDistance : RowFamily::kTrajDistance, c.distance, k, c.row);
     }
+  }
+  if (retreat > 0.0) {
+    // Retreat along the path from an obstacle that closes on the tool hull: the way the tool
+    // came was free, and a tool held where it stands is in the way of what moves (a crossing
+    // sphere dragged the tool's 26 cm hull along its route and parked beside it:
+    // docs/controller.md "Retreat"). s runs back at up to v_max, by how soon the obstacle
+    // would reach d_safe (within kRetreatHorizon); the follow rows bring the tool along
+    // within the joint bounds, the distance rows still keep it off everything else.
+    s_hi = std::max(s_lo, std::min(s_hi, -retreat * config_.profile.v_max));
   }
   out.min_tool_distance = min_tool_;
   out.min_traj_distance = min_traj_;
@@ -721,10 +776,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   }
   if (sdot_cap < qp::kInf) {
     out.skin_sdot_max = sdot_cap;
-    status(b.setBounds(kJ + kIdxS, std::max(-config_.profile.v_max, -s / dt),
-                       std::min({config_.profile.v_max, (1.0 - s) / dt, sdot_cap})),
-           out);
+    s_hi = std::max(s_lo, std::min(s_hi, sdot_cap));
   }
+  status(b.setBounds(kJ + kIdxS, s_lo, s_hi), out);
 
   status(b.finish(), out);
   out.qp_variables = problem_.n;
