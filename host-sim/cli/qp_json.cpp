@@ -12,8 +12,6 @@
 namespace ramo::cli {
 namespace {
 
-constexpr int kN = kQpFileMaxVariables;
-constexpr int kM = kQpFileMaxRows;
 using Problem = QpFileProblem;
 
 struct BadInput {
@@ -58,10 +56,11 @@ void parseProblem(const nlohmann::json& doc, Problem& p) {
   std::size_t m = 0;
   const nlohmann::json* A = member(doc, "A");
   if (A != nullptr) m = arrayLength(*A, "A");
-  if (n > static_cast<std::size_t>(kN))
-    throw BadInput{"capacity exceeded: " + std::to_string(n) + " variables, at most " + std::to_string(kN)};
-  if (m > static_cast<std::size_t>(kM))
-    throw BadInput{"capacity exceeded: " + std::to_string(m) + " rows in A, at most " + std::to_string(kM)};
+  if (n > static_cast<std::size_t>(kQpFileMaxVariables))
+    throw BadInput{"capacity exceeded: " + std::to_string(n) + " variables, at most " +
+                   std::to_string(kQpFileMaxVariables)};
+  if (m > static_cast<std::size_t>(kQpFileMaxRows))
+    throw BadInput{"capacity exceeded: " + std::to_string(m) + " rows in A, at most " + std::to_string(kQpFileMaxRows)};
   (void)p.resize(static_cast<int>(n), static_cast<int>(m));
   const auto idx = [](std::size_t i) { return static_cast<Eigen::Index>(i); };
   double hmax = 0.0;
