@@ -7,8 +7,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # release `ramo` that ships keeps one TU per file): each of their .cpp parses the same CLI11,
 # nlohmann::json, yaml, Eigen and config headers and, under ASan+UBSan, instruments the same
 # inline code again. Measured CPU seconds (user+sys, no ccache, asan -O1): ramo_sim's 8 TUs
-# 161.6 -> 94.6 in 2 (simulator alone was 67.0); the CLI's 12 TUs 309.0 -> 121.9 in 2
-# (cmd_bench 48.2, cmd_manifold 39.1 before; the two unity TUs 74.9 and 47.0).
+# 161.6 -> 94.6 in 2 (simulator alone was 67.0); the CLI's 12 TUs 309.0 -> 115.3 in 2
+# (cmd_bench 48.2, cmd_manifold 39.1 before; the two unity TUs 68.3 and 47.0).
 # Two batches per target keep both cores of the CI machine busy. A name defined in two files'
 # anonymous namespaces collides in a unity TU: give it one home (qp_json.hpp's kQpFile*).
 option(RAMO_HOST_SIM_UNITY "Compile ramo_sim and the ramo CLI as unity builds (two TUs each)" OFF)
