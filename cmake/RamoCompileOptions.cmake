@@ -24,4 +24,8 @@ target_compile_options(ramo_rt_options INTERFACE -fno-exceptions -fno-rtti)
 # simulator 103.2 -> 67.0, ppca 61.8 -> 52.1, qp_solver_64 34.6 -> 18.1,
 # manifold 16.6 -> 11.6, normal_frame 15.7 -> 11.3, chain 15.0 -> 10.9, convex 12.7 -> 10.6,
 # qp_builder 11.1 -> 8.0, cloud_index 8.7 -> 6.9: 488.6 -> 338.1 over these 12 (-31 %; the
-# test PCH, front end only: 20.8 -> 19.7). The release and aarch64 builds are untouched.
+# test PCH, front end only: 20.8 -> 19.7). The tests do not pay it back: the whole asan ctest
+# at -O1 took 394.7 s of CPU (100 pass), the -O2 CI runs 395 s; the five slowest, CPU s at -O1
+# (CI's -O2 time): test_sim 58.8 (62.3), test_firmware 59.6 (44.8), test_campaign 32.9 (32.3),
+# test_controller_adversarial 26.6 (31.0), test_property_qp 27.9 (25.9). The release and
+# aarch64 builds are untouched.
