@@ -354,7 +354,8 @@ class Controller {
   void evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const;
   void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
   double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
-  void addDamping(double sigma, const VecJ& v_min, Outputs& out);
+  /// r = min(1, sigma_min / damping_zone): where sigma_min lies in the damping zone.
+  void addDamping(double r, const VecJ& v_min, Outputs& out);
   void updateStallMonitor(double v_s, Outputs& out);
   void trackObject(const Inputs& in);
   /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.

@@ -311,7 +311,7 @@ double Controller<D>::skinSeparation(int cell, const Inputs& in, const RowV& row
 }
 
 template <class D>
-void Controller<D>::addDamping(double sigma, const VecJ& v_min, Outputs& out) {
+void Controller<D>::addDamping(double r, const VecJ& v_min, Outputs& out) {
   // Damped least squares in the QP, with the damping on the smallest singular value only
   // ("numerical filtering", Maciejewski & Klein 1988; Chiaverini 1997): near a singularity the
   // follow rows would ask for unbounded joint speed along v_min, the joint direction that
@@ -320,11 +320,7 @@ void Controller<D>::addDamping(double sigma, const VecJ& v_min, Outputs& out) {
   // well-conditioned directions, and the cheapest answer of the QP to that charge was to slow
   // the whole path (w5 = 0.5 against w6 lambda^2 on six joints: docs/controller.md).
   const ConstraintGains& g = config_.gains;
-  double lambda2 = 0.0;
-  if (sigma < g.damping_zone) {
-    const double r = sigma / g.damping_zone;
-    lambda2 = g.damping_max * g.damping_max * (1.0 - r * r);
-  }
+  const double lambda2 = r < 1.0 ? g.damping_max * g.damping_max * (1.0 - r * r) : 0.0;
   out.damping = lambda2;
   if (!(lambda2 > 0.0)) return;
   RowV row = RowV::Zero();
@@ -616,6 +612,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   const double sigma = svd.singularValues()[i_min];
   const VecJ v_min = svd.matrixV().col(i_min);
   out.sigma_min = sigma;
+  // Where sigma_min lies in the damping zone, 0..1 (1: outside it). The damping, the demand
+  // off u_min and the orientation's yield all fade with it.
+  const double r = std::min(1.0, sigma / g.damping_zone);
   {
     // The task velocity [v; w] that advancing s asks for, per unit sdot, without the part
     // along the lost task direction u_min near a singularity (faded in with the damping):
@@ -625,8 +624,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     t6.head<3>() = here_.position.dp_ds;
     const Mat3 E = kin_.tool.R * here_.orientation.R.transpose();
     t6.tail<3>() = E * here_.orientation.omega_s;
-    if (sigma < g.damping_zone) {
-      const double r = sigma / g.damping_zone;
+    if (r < 1.0) {
       const Eigen::Matrix<double, 6, 1> u = svd.matrixU().col(i_min);
       t6 -= (1.0 - r * r) * u.dot(t6) * u;
     }
@@ -653,7 +651,6 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     // orientation en route is only an interpolation R_0 -> R_G. Inside the damping zone the
     // weight falls as w6 (f + (1 - f)(sigma / zone)^2), f = orientation_floor; outside it,
     // and so at a goal away from the singular set, it is w6.
-    const double r = std::min(1.0, sigma / g.damping_zone);
     const double w_orientation = g.w6 * (g.orientation_floor + (1.0 - g.orientation_floor) * r * r);
     for (int a = 0; a < 3; ++a) {
       row.setZero();
@@ -664,7 +661,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       logRow(RowFamily::kFollowOrientation, delta[a], g.k6, row);
     }
   }
-  addDamping(sigma, v_min, out);
+  addDamping(r, v_min, out);
 
   std::int64_t build_before = 0;
   lap(build_before);
