@@ -25,11 +25,12 @@ set(RAMO_CORE_SOURCES
   src/trajectory/orientation_profile.cpp
   src/trajectory/trajectory_status.cpp)
 list(TRANSFORM RAMO_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-# Controller<Suction7Dims> (the 7-joint deployment) is the costliest file of the build (~75 s
-# of CPU) and no test, CLI or firmware steps it. The release preset builds it (so it stays
-# compiled with -Werror in CI); the alloc, asan and aarch64 test presets leave it out. A
-# target that then uses it fails to link (undefined Controller<Suction7Dims>::...): turn
-# this on in that preset.
+# Controller<Suction7Dims> (the 7-joint deployment, the Panda: docs/panda.md) is the costliest
+# file of the build (~75 s of CPU). The release preset builds it and runs its tests (the
+# Panda controller test, scenario and mini-campaign); the alloc, asan and aarch64 test
+# presets leave it out. ramo::core tells its users through RAMO_HAS_SUCTION7 (1 or 0): the
+# deployment dispatch (config/deployment.hpp) offers "suction7" only where it is 1, and
+# tests that step it are built only then.
 option(RAMO_CONTROLLER_SUCTION7 "Compile the explicit instantiation Controller<Suction7Dims> into ramo::core" ON)
 if(NOT RAMO_CONTROLLER_SUCTION7)
   list(FILTER RAMO_CORE_SOURCES EXCLUDE REGEX "/controller/controller_suction7\\.cpp$")
@@ -38,6 +39,6 @@ add_library(ramo_core ${RAMO_CORE_SOURCES})
 add_library(ramo::core ALIAS ramo_core)
 target_include_directories(ramo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ramo_core PUBLIC Eigen3::Eigen ccd PRIVATE ramo::options ramo::rt_options)
-target_compile_definitions(ramo_core PUBLIC EIGEN_MPL2_ONLY)
+target_compile_definitions(ramo_core PUBLIC EIGEN_MPL2_ONLY RAMO_HAS_SUCTION7=$<BOOL:${RAMO_CONTROLLER_SUCTION7}>)
 
 add_subdirectory(learn)

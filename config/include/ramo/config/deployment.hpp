@@ -1,6 +1,7 @@
 #pragma once
 /// The one place that picks a deployment (a `Controller<D>` instantiation) at start-up:
-/// from a task file (by its tool DOF count) or from a name ("suction", "gripper"), then
+/// from a task file (by the joints between its URDF's base and tip and its tool DOF count)
+/// or from a name ("suction", "gripper", "suction7"), then
 /// calls a visitor with the deployment's Dims as a type. Every executable that loads a
 /// task at run time (ramo-firmware, `ramo sim`, `ramo session`, `ramo bench`) dispatches
 /// here, so a task that fits no compiled deployment gets the same error everywhere.
@@ -11,6 +12,9 @@
 ///   });
 ///
 /// A new deployment is one row in kDeployments and one case in withDeployment().
+/// Controller<Suction7Dims> is compiled only with the CMake option RAMO_CONTROLLER_SUCTION7
+/// (ramo::core defines RAMO_HAS_SUCTION7 to 1 or 0): without it the row and the case are
+/// absent, and a 7-joint task is refused by deploymentOf() like any other count.
 
 #include <optional>
 #include <stdexcept>
@@ -24,34 +28,50 @@ namespace ramo::config {
 
 struct TaskDescription;
 
-/// The deployments a task can select.
-enum class Deployment { kSuction, kGripper };
+#ifndef RAMO_HAS_SUCTION7
+#error "RAMO_HAS_SUCTION7 is defined by ramo::core (core/CMakeLists.txt): link the target to ramo::core"
+#endif
+
+/// The deployments a task can select (kSuction7 exists in every build; it is selectable
+/// only where RAMO_HAS_SUCTION7).
+enum class Deployment { kSuction, kGripper, kSuction7 };
 
 /// What tells the deployments apart, and their names in files and messages.
 struct DeploymentInfo {
   Deployment deployment;
   const char* name;   ///< as written in a scenario's `deployment:` key
   const char* dims;   ///< the Dims struct, for messages
-  int tool_dofs;      ///< Dims::kToolDofs, how a task file selects it
+  int joints;         ///< Dims::kJoints, the movable joints from the task's base to its tip
+  int tool_dofs;      ///< Dims::kToolDofs; (joints, tool_dofs) is how a task file selects it
 };
 
 inline constexpr DeploymentInfo kDeployments[] = {
-    {Deployment::kSuction, "suction", "SuctionDims", SuctionDims::kToolDofs},
-    {Deployment::kGripper, "gripper", "GripperDims", GripperDims::kToolDofs},
+    {Deployment::kSuction, "suction", "SuctionDims", SuctionDims::kJoints, SuctionDims::kToolDofs},
+    {Deployment::kGripper, "gripper", "GripperDims", GripperDims::kJoints, GripperDims::kToolDofs},
+#if RAMO_HAS_SUCTION7
+    {Deployment::kSuction7, "suction7", "Suction7Dims", Suction7Dims::kJoints, Suction7Dims::kToolDofs},
+#endif
 };
 
 /// The deployment's row of kDeployments.
 [[nodiscard]] const DeploymentInfo& deploymentInfo(Deployment d);
 [[nodiscard]] inline const char* toString(Deployment d) { return deploymentInfo(d).name; }
 
-/// The deployment called `name`, or none.
+/// The deployment called `name` when this build compiled it, or none.
 [[nodiscard]] std::optional<Deployment> deploymentNamed(std::string_view name);
-/// "suction, gripper": the names a file may use, for messages.
+/// "suction, gripper, suction7": the names a file may use in this build, for messages.
 [[nodiscard]] std::string deploymentNames();
 
-/// The deployment whose tool DOF count the task's `tool.dofs` has. Throws
-/// ConfigError(task file, line of tool.dofs, ...) naming the counts this build takes.
+/// The deployment with as many joints as the task's URDF chain (robot.base -> robot.tip,
+/// read here with loadUrdfChain) and as many tool DOF as its `tool.dofs`. Throws
+/// ConfigError naming the (joints, tool DOF) pairs this build takes: at the line of
+/// `robot` when no deployment has the chain's joint count, else at the line of tool.dofs
+/// (and the URDF's own errors, from loadUrdfChain).
 [[nodiscard]] Deployment deploymentOf(const TaskDescription& task);
+/// The same from the counts, for a caller that has them; `task` and the lines only name
+/// where the error points.
+[[nodiscard]] Deployment deploymentFor(int joints, int tool_dofs, const std::string& task, int robot_line,
+                                       int tool_line);
 
 /// The type a visitor of withDeployment() receives: `typename decltype(dims)::type` is D.
 template <class D>
@@ -68,6 +88,12 @@ decltype(auto) withDeployment(Deployment d, Visitor&& visit) {
       return std::forward<Visitor>(visit)(DimsTag<SuctionDims>{});
     case Deployment::kGripper:
       return std::forward<Visitor>(visit)(DimsTag<GripperDims>{});
+    case Deployment::kSuction7:
+#if RAMO_HAS_SUCTION7
+      return std::forward<Visitor>(visit)(DimsTag<Suction7Dims>{});
+#else
+      break;  // not compiled (RAMO_CONTROLLER_SUCTION7 OFF): deploymentNamed/deploymentOf never return it
+#endif
   }
   throw std::invalid_argument("withDeployment: " + std::to_string(static_cast<int>(d)) + " is not a Deployment");
 }
