@@ -299,5 +299,8 @@ std::uint64_t Application<D>::run(Clock& clock, std::uint64_t max_cycles, CycleH
 
 template class Application<SuctionDims>;
 template class Application<GripperDims>;
+#if RAMO_HAS_SUCTION7  // the 7-joint deployment, where ramo::core compiles it (core/CMakeLists.txt)
+template class Application<Suction7Dims>;
+#endif
 
 }  // namespace ramo::firmware

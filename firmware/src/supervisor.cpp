@@ -247,5 +247,9 @@ template void Application<SuctionDims>::supervise(std::int64_t, std::int64_t);
 template void Application<GripperDims>::supervise(std::int64_t, std::int64_t);
 template HoldReason Application<SuctionDims>::blockedReason() const;
 template HoldReason Application<GripperDims>::blockedReason() const;
+#if RAMO_HAS_SUCTION7
+template void Application<Suction7Dims>::supervise(std::int64_t, std::int64_t);
+template HoldReason Application<Suction7Dims>::blockedReason() const;
+#endif
 
 }  // namespace ramo::firmware

@@ -12,6 +12,8 @@ if(NOT CMAKE_CROSSCOMPILING)
     LIBS ramo::core Threads::Threads LABELS unit)
 endif()
 if(RAMO_BUILD_TOOLS)
+  # The link-hull spheres of config/robots/*.spheres.yaml cover the ground-truth capsules.
+  ramo_add_test(test_link_spheres SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/link_spheres_test.cpp LIBS yaml-cpp LABELS unit)
   ramo_add_test(test_pcd_reader SOURCES ${CMAKE_CURRENT_LIST_DIR}/collision/pcd_reader_test.cpp LIBS ramo::config LABELS unit)
 endif()
 if(RAMO_BUILD_TOOLS)

@@ -27,12 +27,45 @@ TEST(Deployment, ShippedTasksSelectTheirDeployment) {
   EXPECT_EQ(config::deploymentOf(gripper), config::Deployment::kGripper);
 }
 
+TEST(Deployment, PandaSuctionTaskSelectsSuction7ByItsJointCount) {
+  const config::TaskDescription panda =
+      config::loadTaskDescription(test::sourcePath("config/tasks/suction_panda.yaml"));
+  ASSERT_EQ(panda.manifold.tool.size(), 1u);  // the same tool DOF count as suction_sphere.yaml
+#if RAMO_HAS_SUCTION7
+  EXPECT_EQ(config::deploymentOf(panda), config::Deployment::kSuction7);
+#else
+  try {
+    (void)config::deploymentOf(panda);
+    FAIL() << "a 7-joint task selected a deployment in a build without Suction7Dims";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.line(), panda.robot_line) << e.what();
+  }
+#endif
+}
+
+TEST(Deployment, JointCountNoDeploymentTakesIsRefusedAtTheRobotLine) {
+  try {
+    (void)config::deploymentFor(8, 1, "task.yaml", 23, 17);
+    FAIL() << "an 8-joint chain selected a deployment";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), "task.yaml");
+    EXPECT_EQ(e.line(), 23);
+    EXPECT_NE(std::string(e.what()).find("robot: the chain from base to tip has 8 movable joints (with 1 tool DOF); "
+                                         "this build's deployments take 6 joints + 1 tool DOF (suction, SuctionDims), "
+                                         "6 joints + 3 tool DOF (gripper, GripperDims)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(config::deploymentFor(6, 3, "task.yaml", 23, 17), config::Deployment::kGripper);
+}
+
 TEST(Deployment, VisitorGetsTheDeploymentsDims) {
   const auto dims_of = [](config::Deployment d) {
     return config::withDeployment(d, [](auto dims) {
       using D = typename decltype(dims)::type;
       if constexpr (std::is_same_v<D, SuctionDims>) return std::string("SuctionDims");
       if constexpr (std::is_same_v<D, GripperDims>) return std::string("GripperDims");
+      if constexpr (std::is_same_v<D, Suction7Dims>) return std::string("Suction7Dims");
       return std::string("other");
     });
   };
@@ -55,7 +88,13 @@ TEST(Deployment, NamesRoundTrip) {
   EXPECT_FALSE(config::deploymentNamed("Suction"));
   EXPECT_FALSE(config::deploymentNamed("vacuum"));
   EXPECT_FALSE(config::deploymentNamed(""));
+#if RAMO_HAS_SUCTION7
+  EXPECT_EQ(config::deploymentNamed("suction7"), config::Deployment::kSuction7);
+  EXPECT_EQ(config::deploymentNames(), "suction, gripper, suction7");
+#else
+  EXPECT_FALSE(config::deploymentNamed("suction7"));  // not compiled in this build
   EXPECT_EQ(config::deploymentNames(), "suction, gripper");
+#endif
 }
 
 TEST(Deployment, TaskFittingNoDeploymentIsRefusedAtItsToolLine) {
@@ -83,7 +122,8 @@ TEST(Deployment, TaskFittingNoDeploymentIsRefusedAtItsToolLine) {
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.line(), 17);  // tool.dofs in suction_sphere.yaml
-    EXPECT_NE(std::string(e.what()).find("2 tool DOF; this build's deployments take 1 (suction, SuctionDims) or 3 "
+    EXPECT_NE(std::string(e.what()).find("tool.dofs: 2 tool DOF on a 6-joint chain; this build's deployments take "
+                                         "6 joints + 1 tool DOF (suction, SuctionDims), 6 joints + 3 tool DOF "
                                          "(gripper, GripperDims)"),
               std::string::npos)
         << e.what();

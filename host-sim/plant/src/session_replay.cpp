@@ -329,5 +329,9 @@ template class SessionReplay<SuctionDims>;
 template class SessionReplay<GripperDims>;
 template std::uint64_t commandHash<SuctionDims>(const Application<SuctionDims>&);
 template std::uint64_t commandHash<GripperDims>(const Application<GripperDims>&);
+#if RAMO_HAS_SUCTION7
+template class SessionReplay<Suction7Dims>;
+template std::uint64_t commandHash<Suction7Dims>(const Application<Suction7Dims>&);
+#endif
 
 }  // namespace ramo::firmware

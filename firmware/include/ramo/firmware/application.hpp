@@ -225,5 +225,8 @@ class Application {
 
 extern template class Application<SuctionDims>;
 extern template class Application<GripperDims>;
+#if RAMO_HAS_SUCTION7
+extern template class Application<Suction7Dims>;
+#endif
 
 }  // namespace ramo::firmware

@@ -180,5 +180,9 @@ extern template class SessionReplay<SuctionDims>;
 extern template class SessionReplay<GripperDims>;
 extern template std::uint64_t commandHash<SuctionDims>(const Application<SuctionDims>&);
 extern template std::uint64_t commandHash<GripperDims>(const Application<GripperDims>&);
+#if RAMO_HAS_SUCTION7
+extern template class SessionReplay<Suction7Dims>;
+extern template std::uint64_t commandHash<Suction7Dims>(const Application<Suction7Dims>&);
+#endif
 
 }  // namespace ramo::firmware
