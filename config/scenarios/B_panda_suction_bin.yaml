@@ -1,9 +1,12 @@
 # Use case B on the 7-joint Franka Panda (docs/panda.md): the suction cup picks a sphere from
-# a tall cluttered bin seen as a point cloud, 0.50 m in front of the base (the Panda reaches
-# 0.855 m). The scene of B_suction_bin.yaml moved with the object (-0.047, -0.098); no hand
-# (the skin's own scenarios are the UR10e's). Deployment Suction7Dims. docs/scenario-format.md
+# a cluttered bin seen as a point cloud, 0.50 m in front of the base (the Panda reaches
+# 0.855 m). The scene of B_suction_bin.yaml moved with the object (-0.047, -0.098), the bin
+# 0.22 m tall instead of 0.30: with the 0.12 m cup the Panda's wrist (the J6 housing, 0.23 m
+# above the lip) reaches below a 0.30 m rim, and in 24 of the campaign's 200 runs it touched the
+# wall the object was shifted towards (docs/panda.md, "Measured"); no hand (the skin's own
+# scenarios are the UR10e's). Deployment Suction7Dims. docs/scenario-format.md
 name: B_panda_suction_bin
-description: Panda (7 joints) suction-picks a sphere from a tall cluttered bin (point cloud).
+description: Panda (7 joints) suction-picks a sphere from a cluttered bin (point cloud).
 task: ../tasks/suction_panda.yaml
 bus: ../buses/panda_4bus.yaml
 robot: ../robots/panda.urdf
@@ -16,7 +19,7 @@ initial:
 plant:
   drive_lag: 0.003
 scene:
-  bin: {centre: [0.50, 0.0], floor_z: 0.035, size: [0.40, 0.40], height: 0.30, wall: 0.01}
+  bin: {centre: [0.50, 0.0], floor_z: 0.035, size: [0.40, 0.40], height: 0.22, wall: 0.01}   # 0.22 m, not the UR10e's 0.30: docs/panda.md
   boxes:
     - {name: clutter_box_1, size: [0.08, 0.06, 0.05], position: [0.613, 0.102, 0.060], rpy: [0.0, 0.0, 0.4]}
     - {name: clutter_box_2, size: [0.10, 0.05, 0.04], position: [0.393, -0.098, 0.055], rpy: [0.0, 0.0, -0.3]}

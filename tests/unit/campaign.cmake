@@ -20,6 +20,14 @@ if(RAMO_BUILD_TOOLS)
                        --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/${_c})
       set_tests_properties(campaign_${_c} PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endforeach()
+    # The Panda's B (Suction7Dims, docs/panda.md), where ramo::core compiles that deployment:
+    # 20 runs, outcome counts only (no contact of the tool and, through `expected`, of the arm).
+    if(RAMO_CONTROLLER_SUCTION7)
+      add_test(NAME campaign_B_panda_bin_shifted
+               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/B_panda_bin_shifted.yaml --runs 20 --jobs 2
+                       --quiet --threshold expected_met=0.9 --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/B_panda_bin_shifted)
+      set_tests_properties(campaign_B_panda_bin_shifted PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
+    endif()
     # A campaign whose threshold cannot be met exits 1 and says which threshold.
     add_test(NAME campaign_threshold_unmet COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
              "-DARGS=campaign;${PROJECT_SOURCE_DIR}/tests/data/campaign_unmet.yaml;--quiet;--jobs;2;--out;${CMAKE_CURRENT_BINARY_DIR}/campaign_out/unmet"

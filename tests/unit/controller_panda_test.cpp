@@ -30,7 +30,7 @@ VecJ scenarioStart() {
   return q;
 }
 
-struct Run {
+struct PandaRun {
   bool reached = false;
   double t = 0.0;
   bool fallback = false;
@@ -40,9 +40,9 @@ struct Run {
   VecJ q_end = VecJ::Zero();
 };
 
-Run run(const config::Task<D>& task, const VecJ& q0, const Pose& object, double t_max) {
+PandaRun run(const config::Task<D>& task, const VecJ& q0, const Pose& object, double t_max) {
   auto ctl = std::make_unique<Ctl>();
-  Run r;
+  PandaRun r;
   EXPECT_EQ(ctl->configure(task.chain, task.model, task.deformation, task.manifold, task.config), ControllerStatus::kOk);
   Ctl::Inputs in;
   Ctl::Outputs out;
@@ -75,7 +75,7 @@ Run run(const config::Task<D>& task, const VecJ& q0, const Pose& object, double 
   return r;
 }
 
-void expectGoal(const Run& r, const std::string& what) {
+void expectGoal(const PandaRun& r, const std::string& what) {
   EXPECT_TRUE(r.reached) << what << ": position error " << r.position_error << " m, orientation " << r.orientation_error;
   EXPECT_LE(r.position_error, 1e-3) << what;
   EXPECT_LE(r.orientation_error, 0.01) << what;
@@ -87,7 +87,7 @@ void expectGoal(const Run& r, const std::string& what) {
 TEST(ControllerPanda, ShippedSuctionTaskReachesItsGoalFromTheScenarioStart) {
   const auto task = config::loadTask<D>(test::sourcePath("config/tasks/suction_panda.yaml"));
   const VecJ q0 = scenarioStart();
-  const Run r = run(*task, q0, task->object_pose, 12.0);
+  const PandaRun r = run(*task, q0, task->object_pose, 12.0);
   expectGoal(r, "scenario start");
   EXPECT_LE(r.t, 11.5);
   std::printf("Panda B, kinematic plant: goal at %.3f s; joint 3 (elbow self-motion) %+.3f rad, joints moved |dq| %.3f rad\n",
@@ -104,7 +104,7 @@ TEST(ControllerPanda, PerturbedStartsAndObjectPlacesReachTheGoal) {
     for (int j = 0; j < D::kJoints; ++j) q0[j] += dq(rng);
     Pose object = task->object_pose;
     object.p += Vec3(dp(rng), dp(rng), 0.0);
-    const Run r = run(*task, q0, object, 15.0);
+    const PandaRun r = run(*task, q0, object, 15.0);
     expectGoal(r, "trial " + std::to_string(trial));
     worst_drift = std::max(worst_drift, std::abs(r.q_end[2] - q0[2]));
   }

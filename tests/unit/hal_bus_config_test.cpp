@@ -71,6 +71,26 @@ TEST(BusConfig, JointNamesAreThoseOfTheUrdf) {
   EXPECT_THROW(checkJointNames(c, names, urdf), ConfigError);
 }
 
+TEST(BusConfig, PandaConfigurationCarriesSevenDrivesOnFourBusesWithinTheLimit) {
+  const std::string file = std::string(RAMO_SOURCE_DIR) + "/config/buses/panda_4bus.yaml";
+  const BusConfig c = loadAndCheckBusConfig(file);
+  ASSERT_EQ(c.buses.size(), 5u);
+  const ChainDescription d =
+      loadUrdfChain(std::string(RAMO_SOURCE_DIR) + "/config/robots/panda.urdf", "panda_link0", "panda_link8");
+  std::vector<std::string> names;
+  for (const auto& j : d.joints) names.push_back(j.name);
+  ASSERT_EQ(names.size(), 7u);
+  EXPECT_NO_THROW(checkJointNames(c, names, file));
+  // The figures in the file's comment: 52.15 % on the three two-drive buses, 28.825 % on
+  // joint 7's bus, 36.8 % on the skin bus.
+  const std::vector<BusLoadReport> loads = busLoads(c);
+  ASSERT_EQ(loads.size(), 5u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(loads[static_cast<std::size_t>(i)].load, 0.5215, 1e-9) << loads[static_cast<std::size_t>(i)].bus;
+  EXPECT_NEAR(loads[3].load, 0.28825, 1e-9);
+  EXPECT_NEAR(loads[4].load, 0.368, 1e-9);
+  ASSERT_TRUE(c.buses[4].skin.has_value());
+}
+
 TEST(BusConfig, OverloadedBusIsRefusedWithItsLoad) {
   std::string text = kBase;
   text.replace(text.find("drive_defaults:\n"), 16, "drive_defaults:\n  tpdo_velocity: true\n");

@@ -6,6 +6,11 @@ if(RAMO_BUILD_TOOLS)
   add_test(NAME cli_sim_A0 COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_gripper_cylinder.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0 --quiet)
   set_tests_properties(cli_sim_A0 PROPERTIES LABELS "unit;sim")
+  if(RAMO_CONTROLLER_SUCTION7)  # the Panda (Suction7Dims, docs/panda.md): where ramo::core compiles it
+    add_test(NAME cli_sim_B_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/B_panda_suction_bin.yaml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_B_panda --quiet)
+    set_tests_properties(cli_sim_B_panda PROPERTIES LABELS "unit;sim")
+  endif()
   add_test(NAME cli_sim_bad_file COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
            "-DARGS=sim;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/bad"
            -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
