@@ -302,5 +302,8 @@ template class Application<GripperDims>;
 #if RAMO_HAS_SUCTION7  // the 7-joint deployment, where ramo::core compiles it (core/CMakeLists.txt)
 template class Application<Suction7Dims>;
 #endif
+#if RAMO_HAS_GRIPPER7
+template class Application<Gripper7Dims>;
+#endif
 
 }  // namespace ramo::firmware

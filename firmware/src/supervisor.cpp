@@ -251,5 +251,9 @@ template HoldReason Application<GripperDims>::blockedReason() const;
 template void Application<Suction7Dims>::supervise(std::int64_t, std::int64_t);
 template HoldReason Application<Suction7Dims>::blockedReason() const;
 #endif
+#if RAMO_HAS_GRIPPER7
+template void Application<Gripper7Dims>::supervise(std::int64_t, std::int64_t);
+template HoldReason Application<Gripper7Dims>::blockedReason() const;
+#endif
 
 }  // namespace ramo::firmware

@@ -20,8 +20,16 @@ if(RAMO_BUILD_TOOLS)
                        --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/${_c})
       set_tests_properties(campaign_${_c} PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endforeach()
-    # The Panda's B (Suction7Dims, docs/panda.md), where ramo::core compiles that deployment:
-    # 20 runs, outcome counts only (no contact of the tool and, through `expected`, of the arm).
+    # The Panda's B (Suction7Dims) and A (Gripper7Dims, docs/panda.md), where ramo::core
+    # compiles those deployments: 20 runs each, outcome counts only (no contact of the tool
+    # and, through `expected`, of the arm), the thresholds relaxed as above.
+    if(RAMO_CONTROLLER_GRIPPER7)
+      add_test(NAME campaign_A_panda_crossing
+               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/A_panda_crossing.yaml --runs 20 --jobs 2
+                       --quiet --threshold expected_met=0.85 --threshold contact_free=0.95
+                       --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/A_panda_crossing)
+      set_tests_properties(campaign_A_panda_crossing PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
+    endif()
     if(RAMO_CONTROLLER_SUCTION7)
       add_test(NAME campaign_B_panda_bin_shifted
                COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/B_panda_bin_shifted.yaml --runs 20 --jobs 2

@@ -27,20 +27,25 @@ TEST(Deployment, ShippedTasksSelectTheirDeployment) {
   EXPECT_EQ(config::deploymentOf(gripper), config::Deployment::kGripper);
 }
 
-TEST(Deployment, PandaSuctionTaskSelectsSuction7ByItsJointCount) {
-  const config::TaskDescription panda =
-      config::loadTaskDescription(test::sourcePath("config/tasks/suction_panda.yaml"));
-  ASSERT_EQ(panda.manifold.tool.size(), 1u);  // the same tool DOF count as suction_sphere.yaml
-#if RAMO_HAS_SUCTION7
-  EXPECT_EQ(config::deploymentOf(panda), config::Deployment::kSuction7);
-#else
+/// The Panda task `file` selects `d` where the build compiled it, else is refused at `robot:`.
+void expectPandaSelects(const std::string& file, config::Deployment d, bool compiled) {
+  const config::TaskDescription panda = config::loadTaskDescription(test::sourcePath(file));
+  if (compiled) {
+    EXPECT_EQ(config::deploymentOf(panda), d) << file;
+    return;
+  }
   try {
     (void)config::deploymentOf(panda);
-    FAIL() << "a 7-joint task selected a deployment in a build without Suction7Dims";
+    ADD_FAILURE() << file << ": a 7-joint task selected a deployment this build did not compile";
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.line(), panda.robot_line) << e.what();
   }
-#endif
+}
+
+TEST(Deployment, PandaTasksSelectTheSevenJointDeploymentsByTheirJointCount) {
+  // The same tool DOF counts as suction_sphere.yaml and gripper_cylinder.yaml: the chain tells.
+  expectPandaSelects("config/tasks/suction_panda.yaml", config::Deployment::kSuction7, RAMO_HAS_SUCTION7 == 1);
+  expectPandaSelects("config/tasks/gripper_panda.yaml", config::Deployment::kGripper7, RAMO_HAS_GRIPPER7 == 1);
 }
 
 TEST(Deployment, JointCountNoDeploymentTakesIsRefusedAtTheRobotLine) {
@@ -66,6 +71,7 @@ TEST(Deployment, VisitorGetsTheDeploymentsDims) {
       if constexpr (std::is_same_v<D, SuctionDims>) return std::string("SuctionDims");
       if constexpr (std::is_same_v<D, GripperDims>) return std::string("GripperDims");
       if constexpr (std::is_same_v<D, Suction7Dims>) return std::string("Suction7Dims");
+      if constexpr (std::is_same_v<D, Gripper7Dims>) return std::string("Gripper7Dims");
       return std::string("other");
     });
   };
@@ -88,13 +94,20 @@ TEST(Deployment, NamesRoundTrip) {
   EXPECT_FALSE(config::deploymentNamed("Suction"));
   EXPECT_FALSE(config::deploymentNamed("vacuum"));
   EXPECT_FALSE(config::deploymentNamed(""));
+  std::string names = "suction, gripper";
 #if RAMO_HAS_SUCTION7
   EXPECT_EQ(config::deploymentNamed("suction7"), config::Deployment::kSuction7);
-  EXPECT_EQ(config::deploymentNames(), "suction, gripper, suction7");
+  names += ", suction7";
 #else
   EXPECT_FALSE(config::deploymentNamed("suction7"));  // not compiled in this build
-  EXPECT_EQ(config::deploymentNames(), "suction, gripper");
 #endif
+#if RAMO_HAS_GRIPPER7
+  EXPECT_EQ(config::deploymentNamed("gripper7"), config::Deployment::kGripper7);
+  names += ", gripper7";
+#else
+  EXPECT_FALSE(config::deploymentNamed("gripper7"));
+#endif
+  EXPECT_EQ(config::deploymentNames(), names);
 }
 
 TEST(Deployment, TaskFittingNoDeploymentIsRefusedAtItsToolLine) {

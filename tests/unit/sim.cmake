@@ -11,6 +11,11 @@ if(RAMO_BUILD_TOOLS)
              --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_B_panda --quiet)
     set_tests_properties(cli_sim_B_panda PROPERTIES LABELS "unit;sim")
   endif()
+  if(RAMO_CONTROLLER_GRIPPER7)  # the Panda's use case A (Gripper7Dims)
+    add_test(NAME cli_sim_A0_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_panda_gripper_cylinder.yaml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0_panda --quiet)
+    set_tests_properties(cli_sim_A0_panda PROPERTIES LABELS "unit;sim")
+  endif()
   add_test(NAME cli_sim_bad_file COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
            "-DARGS=sim;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/bad"
            -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)

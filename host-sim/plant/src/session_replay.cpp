@@ -333,5 +333,9 @@ template std::uint64_t commandHash<GripperDims>(const Application<GripperDims>&)
 template class SessionReplay<Suction7Dims>;
 template std::uint64_t commandHash<Suction7Dims>(const Application<Suction7Dims>&);
 #endif
+#if RAMO_HAS_GRIPPER7
+template class SessionReplay<Gripper7Dims>;
+template std::uint64_t commandHash<Gripper7Dims>(const Application<Gripper7Dims>&);
+#endif
 
 }  // namespace ramo::firmware

@@ -1,7 +1,7 @@
 #pragma once
 /// The one place that picks a deployment (a `Controller<D>` instantiation) at start-up:
 /// from a task file (by the joints between its URDF's base and tip and its tool DOF count)
-/// or from a name ("suction", "gripper", "suction7"), then
+/// or from a name ("suction", "gripper", "suction7", "gripper7"), then
 /// calls a visitor with the deployment's Dims as a type. Every executable that loads a
 /// task at run time (ramo-firmware, `ramo sim`, `ramo session`, `ramo bench`) dispatches
 /// here, so a task that fits no compiled deployment gets the same error everywhere.
@@ -12,9 +12,10 @@
 ///   });
 ///
 /// A new deployment is one row in kDeployments and one case in withDeployment().
-/// Controller<Suction7Dims> is compiled only with the CMake option RAMO_CONTROLLER_SUCTION7
-/// (ramo::core defines RAMO_HAS_SUCTION7 to 1 or 0): without it the row and the case are
-/// absent, and a 7-joint task is refused by deploymentOf() like any other count.
+/// The 7-joint deployments are compiled only with the CMake options RAMO_CONTROLLER_SUCTION7
+/// and RAMO_CONTROLLER_GRIPPER7 (ramo::core defines RAMO_HAS_SUCTION7 / RAMO_HAS_GRIPPER7 to 1
+/// or 0): without one, its row and case are absent, and its tasks are refused by
+/// deploymentOf() like any other count.
 
 #include <optional>
 #include <stdexcept>
@@ -28,13 +29,13 @@ namespace ramo::config {
 
 struct TaskDescription;
 
-#ifndef RAMO_HAS_SUCTION7
-#error "RAMO_HAS_SUCTION7 is defined by ramo::core (core/CMakeLists.txt): link the target to ramo::core"
+#if !defined(RAMO_HAS_SUCTION7) || !defined(RAMO_HAS_GRIPPER7)
+#error "RAMO_HAS_SUCTION7 and RAMO_HAS_GRIPPER7 are defined by ramo::core (core/CMakeLists.txt): link to ramo::core"
 #endif
 
-/// The deployments a task can select (kSuction7 exists in every build; it is selectable
-/// only where RAMO_HAS_SUCTION7).
-enum class Deployment { kSuction, kGripper, kSuction7 };
+/// The deployments a task can select (kSuction7 and kGripper7 exist in every build; each is
+/// selectable only where RAMO_HAS_SUCTION7 / RAMO_HAS_GRIPPER7).
+enum class Deployment { kSuction, kGripper, kSuction7, kGripper7 };
 
 /// What tells the deployments apart, and their names in files and messages.
 struct DeploymentInfo {
@@ -51,6 +52,9 @@ inline constexpr DeploymentInfo kDeployments[] = {
 #if RAMO_HAS_SUCTION7
     {Deployment::kSuction7, "suction7", "Suction7Dims", Suction7Dims::kJoints, Suction7Dims::kToolDofs},
 #endif
+#if RAMO_HAS_GRIPPER7
+    {Deployment::kGripper7, "gripper7", "Gripper7Dims", Gripper7Dims::kJoints, Gripper7Dims::kToolDofs},
+#endif
 };
 
 /// The deployment's row of kDeployments.
@@ -59,7 +63,7 @@ inline constexpr DeploymentInfo kDeployments[] = {
 
 /// The deployment called `name` when this build compiled it, or none.
 [[nodiscard]] std::optional<Deployment> deploymentNamed(std::string_view name);
-/// "suction, gripper, suction7": the names a file may use in this build, for messages.
+/// "suction, gripper, suction7, gripper7": the names a file may use in this build, for messages.
 [[nodiscard]] std::string deploymentNames();
 
 /// The deployment with as many joints as the task's URDF chain (robot.base -> robot.tip,
@@ -93,6 +97,12 @@ decltype(auto) withDeployment(Deployment d, Visitor&& visit) {
       return std::forward<Visitor>(visit)(DimsTag<Suction7Dims>{});
 #else
       break;  // not compiled (RAMO_CONTROLLER_SUCTION7 OFF): deploymentNamed/deploymentOf never return it
+#endif
+    case Deployment::kGripper7:
+#if RAMO_HAS_GRIPPER7
+      return std::forward<Visitor>(visit)(DimsTag<Gripper7Dims>{});
+#else
+      break;  // not compiled (RAMO_CONTROLLER_GRIPPER7 OFF)
 #endif
   }
   throw std::invalid_argument("withDeployment: " + std::to_string(static_cast<int>(d)) + " is not a Deployment");

@@ -37,3 +37,11 @@ static_assert(SuctionDims::kFeatures == 18);
 struct Suction7Dims : DimsBase<7, 4, 5, 1> {};
 
 }  // namespace ramo
+
+namespace ramo {
+
+/// A 7-joint arm (Panda-class) with the 2-finger gripper (use case A): 20 features, as GripperDims.
+struct Gripper7Dims : DimsBase<7, 4, 5, 3> {};
+static_assert(Gripper7Dims::kFeatures == 20);
+
+}  // namespace ramo

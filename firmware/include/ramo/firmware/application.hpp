@@ -228,5 +228,8 @@ extern template class Application<GripperDims>;
 #if RAMO_HAS_SUCTION7
 extern template class Application<Suction7Dims>;
 #endif
+#if RAMO_HAS_GRIPPER7
+extern template class Application<Gripper7Dims>;
+#endif
 
 }  // namespace ramo::firmware

@@ -184,5 +184,9 @@ extern template std::uint64_t commandHash<GripperDims>(const Application<Gripper
 extern template class SessionReplay<Suction7Dims>;
 extern template std::uint64_t commandHash<Suction7Dims>(const Application<Suction7Dims>&);
 #endif
+#if RAMO_HAS_GRIPPER7
+extern template class SessionReplay<Gripper7Dims>;
+extern template std::uint64_t commandHash<Gripper7Dims>(const Application<Gripper7Dims>&);
+#endif
 
 }  // namespace ramo::firmware

@@ -1,0 +1,22 @@
+# Use case A on the 7-joint Franka Panda (docs/panda.md) as an integrator meets it: a sphere or
+# a box crosses the approach path at walking-past speeds, at a random point of the path, from a
+# random horizontal direction, at a random time (the family of A_crossing.yaml). `expected` also
+# asks that no link capsule of the arm (config/robots/panda.capsules.yaml) touches the scene.
+# docs/campaign-format.md
+name: A_panda_crossing
+description: Panda gripper grasp of the standing cylinder; a sphere or box (3-5 cm) crosses the nominal path at 5-15 cm/s.
+base: ../scenarios/A0_panda_gripper_cylinder.yaml
+runs: 200
+seed: 1
+duration: 20.0
+expected: {outcome: goal_reached, min_clearance: 0.0, min_arm_clearance: 0.0, max_time: 19.5}
+vary:
+  crossing:
+    shape: {choice: [sphere, box]}
+    size: [0.03, 0.05]          # m: radius, or half the edge of the cube
+    speed: [0.05, 0.15]         # m/s
+    along: [0.3, 0.85]          # where on the nominal tool path it crosses (fraction of its length)
+    heading: [0, 2*pi]          # rad: horizontal direction of travel
+    time: [3.0, 7.0]            # s: its centre passes the crossing point then
+    travel: 0.8                 # m: it appears 0.4 m before the crossing point and vanishes 0.4 m after
+pass: {expected_met: 0.95, contact_free: 0.99}
