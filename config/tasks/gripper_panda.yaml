@@ -1,12 +1,12 @@
 # Use case A (paper sec. VI-A) on the 7-joint Franka Panda (docs/panda.md): the gripper of
 # gripper_cylinder.yaml grasps a standing cylinder from the side. Same tool, hulls, model and
-# gains as the UR10e task; the cylinder 0.55 m in front of the base and turned by -pi/2, so the
-# gripper comes across from the +y side (a side grasp pointing away from the base puts the
+# gains as the UR10e task; the cylinder at (0.55, -0.10) m in front of the base and turned by
+# -pi/2, so the gripper comes across from the +y side (a side grasp pointing away from the base puts the
 # Panda's joints 2, 5 or 6 at their limits: docs/panda.md); the learned path, in the object
 # frame, turns with it. Selects Gripper7Dims (7 joints, 3 tool DOF).
 object:
   pose:
-    position: [0.55, 0.0, 0.15]    # m, world: centre of the cylinder's base, on the table
+    position: [0.55, -0.10, 0.15]  # m, world: centre of the cylinder's base, on the table
     rpy: [0.0, 0.0, -pi/2]         # rad, Rz(yaw) Ry(pitch) Rx(roll): -x_obj (the grasped side) faces +y
   surface:
     type: cylinder_side            # g = (R cos u, R sin u, v): u angle from x_obj, v height

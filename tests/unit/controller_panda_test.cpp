@@ -1,8 +1,9 @@
-// Controller<Suction7Dims> on the 7-joint Franka Panda: the shipped task
-// (config/tasks/suction_panda.yaml, use case B) on a kinematic plant (q <- q_target), from
-// the scenario's start and from perturbed starts, to its goal. Redundancy is resolved by the
-// QP's mu |qd|^2 only (docs/panda.md): the test also reports how far the elbow's self-motion
-// (joint 3) drifts.
+// The 7-joint Franka Panda's controllers on a kinematic plant (q <- q_target), to their
+// goals: Controller<Suction7Dims> on config/tasks/suction_panda.yaml (use case B) from the
+// scenario's start and from perturbed starts, Controller<Gripper7Dims> on
+// config/tasks/gripper_panda.yaml (use case A) where the build compiles it. Redundancy is
+// resolved by the QP's mu |qd|^2 only (docs/panda.md): the tests also report how far the
+// elbow's self-motion (joint 3) drifts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,11 +20,10 @@ namespace ramo {
 namespace {
 
 using D = Suction7Dims;
-using Ctl = Controller<D>;
-using VecJ = Eigen::Matrix<double, D::kJoints, 1>;
+using VecJ = Eigen::Matrix<double, 7, 1>;
 
 /// The start of B_panda_suction_bin.yaml: its IK solution of initial.tool_position from its
-/// seed (the first row of that scenario's signals.csv), rad.
+/// seed (the drives' first positions in that scenario's signals.csv), rad.
 VecJ scenarioStart() {
   VecJ q;
   q << -0.075489, -0.772881, -0.557698, -1.948785, -0.395929, 1.280347, -0.614605;
@@ -40,23 +40,26 @@ struct PandaRun {
   VecJ q_end = VecJ::Zero();
 };
 
-PandaRun run(const config::Task<D>& task, const VecJ& q0, const Pose& object, double t_max) {
+template <class Dims>
+PandaRun run(const config::Task<Dims>& task, const VecJ& q0, const Pose& object, double t_max) {
+  static_assert(Dims::kJoints == 7);
+  using Ctl = Controller<Dims>;
   auto ctl = std::make_unique<Ctl>();
   PandaRun r;
   EXPECT_EQ(ctl->configure(task.chain, task.model, task.deformation, task.manifold, task.config), ControllerStatus::kOk);
-  Ctl::Inputs in;
-  Ctl::Outputs out;
+  typename Ctl::Inputs in;
+  typename Ctl::Outputs out;
   in.q = q0;
   in.qd.setZero();
   in.object = object;
   EXPECT_EQ(ctl->start(in), ControllerStatus::kOk);
-  const Chain<D::kJoints>& chain = task.chain;
+  const Chain<7>& chain = task.chain;
   double held = 0.0;
   for (int k = 1; k * task.config.dt <= t_max; ++k) {
     in.t = k * task.config.dt;
     ctl->step(in, out);
     r.fallback = r.fallback || out.fallback;
-    for (int j = 0; j < D::kJoints; ++j) {
+    for (int j = 0; j < 7; ++j) {
       r.max_velocity_ratio = std::max(r.max_velocity_ratio, std::abs(out.qd_cmd[j]) / chain.velocity_limit[j]);
       if (out.q_target[j] < chain.lower[j] - 1e-9 || out.q_target[j] > chain.upper[j] + 1e-9) r.within_limits = false;
     }
@@ -101,7 +104,7 @@ TEST(ControllerPanda, PerturbedStartsAndObjectPlacesReachTheGoal) {
   double worst_drift = 0.0;
   for (int trial = 0; trial < 10; ++trial) {
     VecJ q0 = scenarioStart();
-    for (int j = 0; j < D::kJoints; ++j) q0[j] += dq(rng);
+    for (int j = 0; j < 7; ++j) q0[j] += dq(rng);
     Pose object = task->object_pose;
     object.p += Vec3(dp(rng), dp(rng), 0.0);
     const PandaRun r = run(*task, q0, object, 15.0);
@@ -110,6 +113,19 @@ TEST(ControllerPanda, PerturbedStartsAndObjectPlacesReachTheGoal) {
   }
   std::printf("Panda B, 10 perturbed starts: largest joint-3 drift %.3f rad\n", worst_drift);
 }
+
+#if RAMO_HAS_GRIPPER7
+TEST(ControllerPanda, ShippedGripperTaskReachesItsGoalFromTheScenarioStart) {
+  const auto task = config::loadTask<Gripper7Dims>(test::sourcePath("config/tasks/gripper_panda.yaml"));
+  VecJ q0;  // A0_panda_gripper_cylinder.yaml's start, as scenarioStart() for B
+  q0 << 0.380313, 0.403916, 0.827331, -1.708897, -0.948845, 0.482635, 0.998100;
+  const PandaRun r = run(*task, q0, task->object_pose, 12.0);
+  expectGoal(r, "gripper, scenario start");
+  EXPECT_LE(r.t, 11.0);
+  std::printf("Panda A, kinematic plant: goal at %.3f s; joint 3 %+.3f rad, |dq| %.3f rad\n", r.t, r.q_end[2] - q0[2],
+              (r.q_end - q0).norm());
+}
+#endif
 
 }  // namespace
 }  // namespace ramo
