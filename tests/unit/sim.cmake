@@ -15,6 +15,9 @@ if(RAMO_BUILD_TOOLS)
     add_test(NAME cli_sim_A0_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_panda_gripper_cylinder.yaml
              --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0_panda --quiet)
     set_tests_properties(cli_sim_A0_panda PROPERTIES LABELS "unit;sim")
+    add_test(NAME cli_sim_A_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A_panda_gripper_cylinder_obstacle.yaml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A_panda --quiet)
+    set_tests_properties(cli_sim_A_panda PROPERTIES LABELS "unit;sim")
   endif()
   add_test(NAME cli_sim_bad_file COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
            "-DARGS=sim;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/bad"
