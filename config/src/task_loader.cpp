@@ -46,6 +46,44 @@ class TaskParser : public YamlReader {
     return out;
   }
 
+  /// hulls.links' spheres: a list of {link, centre, radius}.
+  void linkSpheres(const YAML::Node& n, const std::string& where, std::vector<LinkSphereDescription>& out) const {
+    if (!n.IsSequence() || n.size() == 0) {
+      fail(n, where + " must be a non-empty list of {link: name, centre: [x, y, z], radius: r}");
+    }
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string w = where + "[" + std::to_string(i) + "]";
+      allowKeys(n[i], {"link", "centre", "radius"}, w);
+      LinkSphereDescription ls;
+      ls.link = text(required(n[i], "link", w), w + ".link");
+      const YAML::Node cn = required(n[i], "centre", w);
+      const auto c = numbers(cn, 3, w + ".centre");
+      allWithin(cn, c, w + ".centre (m)", -kMaxHullOffset, kMaxHullOffset, kWhyHull);
+      ls.centre = Vec3(c[0], c[1], c[2]);
+      ls.radius = within(required(n[i], "radius", w), w + ".radius (m)", 1e-3, kMaxHullRadius, kWhyHull);
+      ls.file = file();
+      ls.line = lineOf(n[i]);
+      out.push_back(ls);
+    }
+  }
+
+  /// self_collision: false, or {ignore: [[link_a, link_b], ...]}.
+  void selfCollision(const YAML::Node& n, const std::string& where, TaskDescription& d) const {
+    if (n.IsScalar()) {
+      d.self_collision = boolean(n, where);
+      return;
+    }
+    if (!n.IsMap()) fail(n, where + " must be false or {ignore: [[link_a, link_b], ...]}");
+    allowKeys(n, {"ignore"}, where);
+    const YAML::Node ig = required(n, "ignore", where);
+    if (!ig.IsSequence()) fail(ig, where + ".ignore must be a list of [link_a, link_b] pairs");
+    for (std::size_t i = 0; i < ig.size(); ++i) {
+      const std::string w = where + ".ignore[" + std::to_string(i) + "]";
+      if (!ig[i].IsSequence() || ig[i].size() != 2) fail(ig[i], w + " must be a pair [link_a, link_b]");
+      d.self_ignore.push_back({text(ig[i][0], w + "[0]"), text(ig[i][1], w + "[1]"), file(), lineOf(ig[i])});
+    }
+  }
+
   std::vector<double> list(const YAML::Node& n, const std::string& what) const {
     if (!n.IsSequence() || n.size() == 0) fail(n, what + " must be a non-empty list of numbers");
     std::vector<double> v;
@@ -142,11 +180,34 @@ TaskDescription loadTaskDescription(const std::string& path) {
   // hulls
   const YAML::Node hulls = P.required(root, "hulls", "the task file");
   d.hulls_line = lineOf(hulls);
-  P.allowKeys(hulls, {"tool", "trajectory", "instances"}, "hulls");
+  P.allowKeys(hulls, {"tool", "trajectory", "instances", "links", "self_collision"}, "hulls");
   d.tool_hull = P.spheres(P.required(hulls, "tool", "hulls"), "hulls.tool");
   d.tool_hull_line = lineOf(hulls["tool"]);
   d.traj_hull = P.spheres(P.required(hulls, "trajectory", "hulls"), "hulls.trajectory");
   d.traj_hull_line = lineOf(hulls["trajectory"]);
+  if (const YAML::Node links = hulls["links"]; links.IsDefined()) {
+    // Inline, or the robot's sphere file (one per robot, shared by its tasks).
+    d.link_hull_line = lineOf(links);
+    if (links.IsScalar()) {
+      d.link_hull_file = resolve(path, P.text(links, "hulls.links"));
+      if (!std::filesystem::exists(d.link_hull_file)) {
+        P.fail(links, "hulls.links: the sphere file " + d.link_hull_file + " does not exist");
+      }
+      const YAML::Node sr = loadYamlFile(d.link_hull_file);
+      const TaskParser S(d.link_hull_file);
+      if (!sr.IsMap()) S.fail(sr, "a sphere file is a map with 'spheres' (and 'self_collision')");
+      S.allowKeys(sr, {"spheres", "self_collision"}, "the sphere file");
+      S.linkSpheres(S.required(sr, "spheres", "the sphere file"), "spheres", d.link_hull);
+      if (sr["self_collision"].IsDefined()) S.selfCollision(sr["self_collision"], "self_collision", d);
+      if (hulls["self_collision"].IsDefined()) P.selfCollision(hulls["self_collision"], "hulls.self_collision", d);
+    } else {
+      d.link_hull_file = path;
+      P.linkSpheres(links, "hulls.links", d.link_hull);
+      if (hulls["self_collision"].IsDefined()) P.selfCollision(hulls["self_collision"], "hulls.self_collision", d);
+    }
+  } else if (hulls["self_collision"].IsDefined()) {
+    P.fail(hulls["self_collision"], "hulls.self_collision needs hulls.links (the spheres it checks)");
+  }
   if (hulls["instances"].IsDefined()) {
     d.instances = P.list(hulls["instances"], "hulls.instances");
     d.instances_line = lineOf(hulls["instances"]);

@@ -79,6 +79,15 @@ RunResult run(SuctionController& c, Inputs in, double t_max, Hook&& hook) {
   return r;
 }
 
+/// A sphere of radius r at `centre` as 400 points (a Fibonacci sphere, ~5 mm apart for r = 3 cm).
+void fibonacciSphere(const Vec3& centre, double r, std::vector<Vec3>& pts) {
+  pts.resize(400);
+  for (int i = 0; i < 400; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / 400.0, phi = 2.399963229728653 * i, rho = std::sqrt(1.0 - z * z);
+    pts[static_cast<std::size_t>(i)] = centre + r * Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
+  }
+}
+
 RunResult run(SuctionController& c, const Inputs& in, double t_max) {
   return run(c, in, t_max, [](double, Inputs&) {});
 }
@@ -219,10 +228,7 @@ TEST(Controller, ObstacleClosingOnTheToolMakesThePathRunBackAndStaticOnesDoNot) 
     const double t = in.t - t0;
     if (t > 0.5) centre = aim + side * std::max(0.16 - 0.15 * (t - 0.5), 0.0);
     if (k % 8 == 0) {  // a frame every 32 ms, a Fibonacci sphere of 400 samples (5 mm apart)
-      for (int i = 0; i < 400; ++i) {
-        const double z = 1.0 - (2.0 * i + 1.0) / 400.0, phi = 2.399963229728653 * i, r = std::sqrt(1.0 - z * z);
-        pts[static_cast<std::size_t>(i)] = centre + r_obs * Vec3(r * std::cos(phi), r * std::sin(phi), z);
-      }
+      fibonacciSphere(centre, r_obs, pts);
       ASSERT_EQ(cloud->build(pts.data(), 400), collision::CloudBuildStatus::kOk);
       cloud->setStamp(static_cast<std::uint64_t>(std::llround(in.t * 1e9)));
     }
@@ -241,6 +247,149 @@ TEST(Controller, ObstacleClosingOnTheToolMakesThePathRunBackAndStaticOnesDoNot) 
   EXPECT_LT(min_sdot_closing, -0.05) << "the path did not run back from the closing obstacle";
   EXPECT_GT(min_clearance, 0.0) << "the hull touched the obstacle";
   std::printf("closing at 0.15 m/s: sdot down to %.3f /s, clearance down to %.4f m\n", min_sdot_closing, min_clearance);
+}
+
+/// Spheres along the UR10e's forearm tube (body 3), as config/robots/ur10e.spheres.yaml has them.
+void addForearmHull(SuctionController::Config& cfg) {
+  for (int i = 0; i < 9; ++i) ASSERT_TRUE(cfg.link_hull.push_back({3, Vec3(-0.0714 * i, 0.0, 0.045), 0.06}));
+}
+
+TEST(Controller, LinkHullKeepsTheForearmOffAnObstacleClosingOnIt) {
+  // A 3 cm sphere seen as a 30 Hz point cloud comes at the middle of the forearm from the side
+  // at 0.15 m/s and stops where the forearm was, far from the tool. Without the link hull
+  // nothing sees it and it goes into the forearm; with it the forearm gives way (issue 18).
+  for (const bool with_hull : {false, true}) {
+    SCOPED_TRACE(with_hull ? "with the link hull" : "without the link hull");
+    auto cfg = test::suctionConfig();
+    if (with_hull) addForearmHull(cfg);
+    auto c = test::makeSuctionController(cfg);
+    const VecJ q = test::nominalQ();
+    Inputs in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+    ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+    Outputs out;
+    ChainData<6> kin;
+    for (int k = 0; k < 50; ++k) {  // 0.2 s: the approach starts
+      in.t = k * cfg.dt;
+      c->step(in, out);
+      in.q = out.q_target;
+      in.qd = out.qd_cmd;
+    }
+    forwardKinematics(c->chain(), kin, in.q);
+    const Vec3 aim = kin.body[3] * Vec3(-0.2858, 0.0, 0.045), side = kin.body[3].R.col(1);
+    const double r_obs = 0.03;
+    auto cloud = std::make_unique<collision::CloudIndex<SuctionDims::kCloudCapacity>>();
+    std::vector<Vec3> pts;
+    double min_clearance = 1e9;
+    int closest_body = -1;
+    Vec3 centre;
+    const double t0 = in.t;
+    for (int k = 0; k < 500; ++k) {  // 2 s
+      in.t = t0 + k * cfg.dt;
+      centre = aim + side * std::max(0.22 - 0.15 * (in.t - t0), 0.0);
+      if (k % 8 == 0) {
+        fibonacciSphere(centre, r_obs, pts);
+        ASSERT_EQ(cloud->build(pts.data(), 400), collision::CloudBuildStatus::kOk);
+        cloud->setStamp(static_cast<std::uint64_t>(std::llround(in.t * 1e9)));
+      }
+      in.cloud = cloud.get();
+      c->step(in, out);
+      ASSERT_FALSE(out.fallback);
+      if (out.closest_link_body >= 0) closest_body = out.closest_link_body;
+      in.q = out.q_target;
+      in.qd = out.qd_cmd;
+      forwardKinematics(c->chain(), kin, in.q);
+      for (int i = 0; i < 9; ++i) {  // the forearm tube, whether the controller sees it or not
+        min_clearance = std::min(min_clearance, (kin.body[3] * Vec3(-0.0714 * i, 0.0, 0.045) - centre).norm() - 0.06 - r_obs);
+      }
+    }
+    std::printf("%s: forearm clearance down to %.4f m\n", with_hull ? "link hull" : "no link hull", min_clearance);
+    if (with_hull) {
+      EXPECT_GT(min_clearance, 0.0) << "the forearm touched the obstacle";
+      EXPECT_EQ(closest_body, 3) << "the nearest link sphere is the forearm's";
+    } else {
+      EXPECT_LT(min_clearance, 0.0) << "the obstacle should reach the forearm when nothing sees it (the test's premise)";
+      EXPECT_EQ(closest_body, -1);
+    }
+  }
+}
+
+TEST(Controller, SelfCollisionPairKeepsTheToolOffABulgeOfTheShoulder) {
+  // A 4 cm sphere fixed to the shoulder (body 1: it turns with the base joint only), placed
+  // at start on the tool's path (f at s = 0.2, 1 cm aside; nearer the goal the tool's 15 cm
+  // shaft would reach it at the goal): with the pair (bulge, tool hull) the tool goes round
+  // it, without it the tool passes through. Both sides move with the joints, so the row is
+  // n' (J_bulge - J_tool).
+  for (const bool with_pair : {false, true}) {
+    SCOPED_TRACE(with_pair ? "with the pair" : "without the pair");
+    auto probe = test::makeSuctionController();
+    const VecJ q = test::nominalQ();
+    Inputs in = startInputs(*probe, q, test::objectBelowTool(probe->chain(), q, Vec3::Zero(), 0.0));
+    ASSERT_EQ(probe->start(in), ControllerStatus::kOk);
+    Pose on_path;
+    probe->trajectoryAt(0.2, on_path);
+    ChainData<6> kin;
+    forwardKinematics(probe->chain(), kin, q);
+    auto cfg = test::suctionConfig();
+    const Vec3 bulge_world = on_path.p + Vec3(0.01, 0.0, 0.0);
+    ASSERT_TRUE(cfg.link_hull.push_back({1, kin.body[1].inverse() * bulge_world, 0.04}));
+    if (with_pair) {
+      for (int t = 0; t < cfg.tool_hull.count; ++t) ASSERT_TRUE(cfg.self_pairs.push_back({0, 1 + t}));
+    }
+    auto c = test::makeSuctionController(cfg);
+    ASSERT_EQ(c->start(in), ControllerStatus::kOk);
+    double min_self = 1e9, min_reported = 1e9;
+    const RunResult r = run(*c, in, 15.0, [&](double, Inputs& x) {
+      forwardKinematics(c->chain(), kin, x.q);
+      const Vec3 b = kin.body[1] * cfg.link_hull[0].centre;
+      for (int t = 0; t < cfg.tool_hull.count; ++t) {
+        const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(t)];
+        min_self = std::min(min_self, (kin.tool * sp.centre - b).norm() - sp.radius - 0.04);
+      }
+    });
+    min_reported = r.last.min_self_distance;
+    std::printf("%s: tool to the bulge down to %.4f m, reached %d, at the end %.4f m, goal error %.4f m\n",
+                with_pair ? "pair" : "no pair", min_self, r.reached, r.last.min_self_distance, r.last.goal_position_error);
+    if (with_pair) {
+      EXPECT_GT(min_self, 0.0) << "the tool went into the bulge";
+      EXPECT_TRUE(std::isfinite(min_reported)) << "the pair's distance is reported while within reach";
+      EXPECT_TRUE(r.reached) << "s " << r.last.chi[0];
+    } else {
+      EXPECT_LT(min_self, 0.0) << "the tool's path should pass through the bulge (the test's premise)";
+    }
+  }
+}
+
+TEST(Controller, StartRefusesArmSpheresThatOverlapAndConfigureChecksThem) {
+  const VecJ q = test::nominalQ();
+  auto probe = test::makeSuctionController();
+  ChainData<6> kin;
+  forwardKinematics(probe->chain(), kin, q);
+  auto cfg = test::suctionConfig();
+  // A sphere on the upper arm where the tool hull's first sphere is now.
+  ASSERT_TRUE(cfg.link_hull.push_back({2, kin.body[2].inverse() * (kin.tool * cfg.tool_hull.spheres[0].centre), 0.03}));
+  ASSERT_TRUE(cfg.self_pairs.push_back({0, 1}));
+  auto c = test::makeSuctionController(cfg);
+  Inputs in = startInputs(*c, q, test::objectBelowTool(c->chain(), q, Vec3::Zero(), 0.0));
+  EXPECT_EQ(c->start(in), ControllerStatus::kSelfCollision);
+  // configure(): a pair past the spheres, a pair of one sphere, a sphere on the base or with no radius.
+  SuctionController bad;
+  static const SuctionController::Model model = test::syntheticModel();
+  auto check = [&](const SuctionController::Config& x) {
+    return bad.configure(test::suctionChain(), model, traj::LocalDeformation<5>::evenlySpaced(), test::sphereManifold(), x);
+  };
+  EXPECT_EQ(check(cfg), ControllerStatus::kOk);
+  auto x = cfg;
+  x.self_pairs[0] = {0, 5};  // 1 link + 4 tool spheres: index 5 is past them
+  EXPECT_EQ(check(x), ControllerStatus::kBadConfig);
+  x = cfg;
+  x.self_pairs[0] = {1, 1};
+  EXPECT_EQ(check(x), ControllerStatus::kBadConfig);
+  x = cfg;
+  x.link_hull[0].body = 0;
+  EXPECT_EQ(check(x), ControllerStatus::kBadConfig);
+  x = cfg;
+  x.link_hull[0].radius = 0.0;
+  EXPECT_EQ(check(x), ControllerStatus::kBadConfig);
 }
 
 /// The suction controller with one skin cell on the last link (sensing along the tool's -x),
@@ -438,6 +587,15 @@ TEST(Controller, ConfigureRejectsBadConfiguration) {
 TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
   auto cfg = test::suctionConfig();
   cfg.record_rows = true;
+  // Link spheres: the forearm tube (its rows against the box below) and one on the upper arm
+  // 8 cm beside the tool at the start posture, paired with the tool hull (self rows).
+  addForearmHull(cfg);
+  {
+    ChainData<6> kin;
+    forwardKinematics(test::suctionChain(), kin, test::nominalQ());
+    ASSERT_TRUE(cfg.link_hull.push_back({2, kin.body[2].inverse() * (kin.tool * Vec3(0.09, 0.0, -0.07)), 0.02}));
+    for (int t = 0; t < cfg.tool_hull.count; ++t) ASSERT_TRUE(cfg.self_pairs.push_back({9, 10 + t}));
+  }
   auto c = test::makeSuctionController(cfg);
   std::mt19937_64 rng(77);
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -448,7 +606,7 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
   // An obstacle near the tool and the trajectory so that distance rows exist.
   Pose mid;
   c->trajectoryAt(0.5, mid);
-  collision::ConvexObstacle obs[2];
+  collision::ConvexObstacle obs[3];
   obs[0].shape = collision::ConvexShape::kBox;
   obs[0].half_extents = Vec3(0.03, 0.04, 0.02);
   obs[0].pose.p = mid.p + Vec3(0.08, 0.02, 0.0);
@@ -456,8 +614,15 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
   obs[1].shape = collision::ConvexShape::kSphere;
   obs[1].radius = 0.03;
   obs[1].pose.p = Vec3(5, 5, 5);
+  obs[2].shape = collision::ConvexShape::kSphere;  // beside the forearm's middle
+  obs[2].radius = 0.03;
+  {
+    ChainData<6> kin;
+    forwardKinematics(c->chain(), kin, q);
+    obs[2].pose.p = kin.body[3] * Vec3(-0.2858, 0.12, 0.045);
+  }
   in.obstacles = obs;
-  in.obstacle_count = 2;
+  in.obstacle_count = 3;
   Outputs out;
   // Move into a generic state first.
   for (int k = 0; k < 150; ++k) {
@@ -522,6 +687,8 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
   EXPECT_GE(families, families_wanted) << "not every constraint family was exercised";
   EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kToolDistance)]);
   EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kTrajDistance)]);
+  EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kLinkDistance)]);
+  EXPECT_TRUE(seen[static_cast<std::size_t>(RowFamily::kSelfDistance)]);
 }
 
 }  // namespace

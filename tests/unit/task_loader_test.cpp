@@ -97,6 +97,77 @@ TEST(TaskLoader, TooManyHullSpheres) {
   EXPECT_NE(e.find("hull4.yaml:"), std::string::npos) << e;
 }
 
+TEST(TaskLoader, LinkHullFromTheRobotsSphereFileWithItsSelfPairs) {
+  std::string t = slurp(kSuction);
+  t = replaceAll(t, "links: ../robots/ur10e.spheres.yaml", "");  // the shipped task may have it already
+  t = replaceAll(t, "hulls:\n", "hulls:\n  links: ../robots/ur10e.spheres.yaml\n");
+  const auto task = config::loadTask<SuctionDims>(variant("links.yaml", t));
+  const auto& c = task->config;
+  ASSERT_EQ(c.link_hull.size(), 33u);
+  for (const auto& ls : c.link_hull) {
+    EXPECT_GE(ls.body, 1);
+    EXPECT_LE(ls.body, 5);  // wrist_3_link carries the tool: its hull is the task's
+  }
+  // Pairs on bodies two or more joints apart, wrist_1_link with the tool left out (its file).
+  int expected = 0;
+  std::vector<int> body;
+  for (const auto& ls : c.link_hull) body.push_back(ls.body);
+  for (int i = 0; i < c.tool_hull.count; ++i) body.push_back(6);
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    for (std::size_t j = i + 1; j < body.size(); ++j) {
+      if (std::abs(body[i] - body[j]) >= 2 && !(body[i] == 4 && body[j] == 6)) ++expected;
+    }
+  }
+  EXPECT_EQ(static_cast<int>(c.self_pairs.size()), expected);
+  EXPECT_EQ(expected, 270);
+  auto ctl = std::make_unique<Controller<SuctionDims>>();
+  EXPECT_EQ(ctl->configure(task->chain, task->model, task->deformation, task->manifold, c), ControllerStatus::kOk);
+  // self_collision: false keeps the link rows and drops the pairs.
+  const std::string off = replaceAll(t, "  links: ../robots/ur10e.spheres.yaml\n",
+                                     "  links: ../robots/ur10e.spheres.yaml\n  self_collision: false\n");
+  const auto task_off = config::loadTask<SuctionDims>(variant("links_off.yaml", off));
+  EXPECT_EQ(task_off->config.link_hull.size(), 33u);
+  EXPECT_TRUE(task_off->config.self_pairs.empty());
+}
+
+TEST(TaskLoader, LinkHullErrorsNameTheirFileAndLine) {
+  std::string base = slurp(kSuction);
+  base = replaceAll(base, "links: ../robots/ur10e.spheres.yaml", "");
+  const std::string spheres_ok = "spheres:\n  - {link: forearm_link, centre: [-0.3, 0.0, 0.045], radius: 0.06}\n";
+  struct Case {
+    std::string sphere_file;  // empty: inline in the task
+    std::string hulls_extra, expect, where;
+  };
+  const Case cases[] = {
+      {"spheres:\n  - {link: forearm_link, centre: [0, 0, 0], radius: 0.06}\n  - {link: elbow, centre: [0, 0, 0], radius: 0.06}\n",
+       "", "link sphere on 'elbow', which is not a link", "spheres.yaml"},
+      {"spheres:\n  - {link: base_link, centre: [0, 0, 0], radius: 0.06}\n", "", "does not move", "spheres.yaml"},
+      {"spheres:\n  - {link: forearm_link, centre: [0, 0, 0], radius: 0}\n", "", "spheres[0].radius (m) = 0",
+       "spheres.yaml"},
+      {"spheres:\n  - {link: forearm_link, centre: [0, 0], radius: 0.05}\n", "", "spheres[0].centre", "spheres.yaml"},
+      {spheres_ok + "self_collision:\n  ignore:\n    - [forearm_link, wrist_9_link]\n", "",
+       "self_collision.ignore names 'wrist_9_link'", "spheres.yaml"},
+      {spheres_ok + "colour: red\n", "", "unknown key 'colour'", "spheres.yaml"},
+      {"", "  links:\n    - {link: forearm_link, centre: [0, 0, 0], radius: 0.06, mass: 2}\n", "unknown key 'mass'",
+       "inline.yaml"},
+      {"", "  self_collision: false\n", "hulls.self_collision needs hulls.links", "inline.yaml"},
+      {"", "  links: no_such_spheres.yaml\n", "does not exist", "inline.yaml"},
+  };
+  for (const Case& c : cases) {
+    std::string extra = c.hulls_extra;
+    if (!c.sphere_file.empty()) {
+      const std::string sp = test::sourcePath("build/test-tasks/spheres.yaml");
+      std::filesystem::create_directories(std::filesystem::path(sp).parent_path());
+      std::ofstream(sp) << c.sphere_file;
+      extra = "  links: spheres.yaml\n";
+    }
+    const std::string t = replaceAll(base, "hulls:\n", "hulls:\n" + extra);
+    const std::string e = errorOf<SuctionDims>(variant("inline.yaml", t));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << e;
+    EXPECT_TRUE(hasFileLine(e, c.where)) << "no " << c.where << ":line in: " << e;
+  }
+}
+
 TEST(TaskLoader, BadValuesGiveFileAndLine) {
   const std::string base = slurp(kSuction);
   struct Case {

@@ -12,6 +12,9 @@ const char* toString(ControllerStatus s) {
     case ControllerStatus::kNotConfigured: return "controller not configured";
     case ControllerStatus::kNonFiniteStart: return "start() got a non-finite joint position or object pose";
     case ControllerStatus::kBadGoal: return "start(): the goal pose on the manifold is not finite";
+    case ControllerStatus::kSelfCollision:
+      return "start(): two spheres of the arm that must keep apart overlap at the start posture (self-collision; "
+             "a pair the robot's geometry keeps apart belongs in its sphere file's self_collision.ignore)";
   }
   return "unknown controller status";
 }

@@ -270,7 +270,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     for (const char* c : {"tool_x", "tool_y", "tool_z", "f_lm_x", "f_lm_y", "f_lm_z", "goal_position_error",
                           "goal_orientation_error", "min_tool_distance", "min_traj_distance", "min_skin_distance",
                           "clearance", "qp_status", "qp_iterations", "state", "tracking_error", "sigma_min",
-                          "damping", "obstacle_rate", "stalled", "tracking_rotation", "arm_clearance"}) {
+                          "damping", "obstacle_rate", "stalled", "tracking_rotation", "arm_clearance",
+                          "min_link_distance", "min_self_distance"}) {
       csv.str(c);
     }
     csv.endLine();
@@ -297,6 +298,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   VecJ q_prev = q_plant;
   double min_clearance = kInf, min_skin_true = kInf, min_skin_ctl = kInf, max_v_ratio = 0.0;
   double min_arm_clearance = kInf;
+  const bool judge_arm = !cfg.link_hull.empty() && !arm.file.empty();
   std::string min_arm_link;  // the link of the nearest capsule at min_arm_clearance
   int fallbacks = 0, skin_rows_max = 0, stall_events = 0;
   double max_chi_lm = 0.0;
@@ -428,6 +430,9 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
         }
       }
     }
+    // With a link hull in the task the controller answers for the whole arm, and contact is
+    // judged over it: `clearance` is then the nearer of the tool hull and the arm's capsules.
+    if (judge_arm) clearance = std::min(clearance, arm_clearance);
     min_clearance = std::min(min_clearance, clearance);
     if (arm_clearance < min_arm_clearance) {
       min_arm_clearance = arm_clearance;
@@ -518,6 +523,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       csv.integer(out.stalled ? 1 : 0);
       csv.num(out.tracking_rotation);
       csv.num(arm_clearance);
+      csv.num(out.min_link_distance);
+      csv.num(out.min_self_distance);
       csv.endLine();
     }
     // Report data.

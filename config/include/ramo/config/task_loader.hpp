@@ -6,6 +6,7 @@
 /// K and M of the model, H bumps, tool DOF, hull spheres, skin cells) are checked by
 /// toTask<D>() with a message naming the count that differs.
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,22 @@ namespace ramo::config {
 struct HullSphereDescription {
   Vec3 centre = Vec3::Zero();
   double radius = 0.0;
+};
+
+/// A sphere on one link of the arm (hulls.links: inline or a robot's sphere file).
+struct LinkSphereDescription {
+  std::string link;  ///< URDF link
+  Vec3 centre = Vec3::Zero();  ///< in the link frame, m
+  double radius = 0.0;
+  std::string file;  ///< the file it was written in (the task file or the sphere file)
+  int line = 0;
+};
+
+/// A pair of links whose spheres the self-collision check leaves alone ("tool": the tool hull).
+struct SelfIgnoreDescription {
+  std::string a, b;
+  std::string file;
+  int line = 0;
 };
 
 struct SkinCellDescription {
@@ -53,6 +70,11 @@ struct TaskDescription {
   // hulls
   std::vector<HullSphereDescription> tool_hull, traj_hull;
   std::vector<double> instances;          ///< empty: the bump centres
+  std::vector<LinkSphereDescription> link_hull;   ///< hulls.links (empty: none)
+  bool self_collision = true;                     ///< check the arm's spheres against each other
+  std::vector<SelfIgnoreDescription> self_ignore;
+  std::string link_hull_file;                     ///< where the link spheres came from
+  int link_hull_line = 0;                         ///< of hulls.links in the task file
   int hulls_line = 0, tool_hull_line = 0, traj_hull_line = 0, instances_line = 0;
   // scalars
   double dt = 0.001, d_th = 0.02, influence = 0.10;
@@ -78,6 +100,67 @@ struct Task {
   Pose object_pose;
   ControllerConfig<D> config;
 };
+
+/// The link hull and the self-collision pairs of `c` from `d` (toTask's part for them): each
+/// sphere moved into its chain body's frame, the pairs of spheres on bodies at least two
+/// joints apart (the tool hull's on the last body) less `self_ignore`. Throws ConfigError
+/// (the sphere's file and line) for a link off the chain, the base link, or a count over D's.
+template <class D>
+void toLinkHull(const TaskDescription& d, const Chain<D::kJoints>& chain, ControllerConfig<D>& c) {
+  c.link_hull.clear();
+  c.self_pairs.clear();
+  std::vector<std::string> names;  // per arm sphere [links | tool], for the ignore list
+  for (const LinkSphereDescription& s : d.link_hull) {
+    const int link = findLink(chain, s.link);
+    if (link < 0) {
+      throw ConfigError(s.file, s.line, "link sphere on '" + s.link + "', which is not a link between " + d.base_link +
+                                            " and " + d.tip_link + " in " + d.urdf);
+    }
+    const LinkDescription& ld = chain.description.links[static_cast<std::size_t>(link)];
+    if (ld.body == 0) {
+      throw ConfigError(s.file, s.line, "link sphere on '" + s.link + "', which does not move (it is fixed to " +
+                                            d.base_link + "): what is around the base is the cell's, leave it out");
+    }
+    if (!c.link_hull.push_back({ld.body, ld.offset * s.centre, s.radius})) {
+      throw ConfigError(s.file, s.line, "hulls.links: the file has " + std::to_string(d.link_hull.size()) +
+                                            " spheres, the compiled deployment holds at most " +
+                                            std::to_string(D::kLinkHullSpheres) + " (Dims::kLinkHullSpheres)");
+    }
+    names.push_back(s.link);
+  }
+  if (!d.self_collision || c.link_hull.empty()) return;
+  std::vector<int> body;
+  for (const collision::LinkSphere& ls : c.link_hull) body.push_back(ls.body);
+  for (int i = 0; i < c.tool_hull.count; ++i) {
+    body.push_back(D::kJoints);
+    names.emplace_back("tool");
+  }
+  for (const SelfIgnoreDescription& ig : d.self_ignore) {
+    for (const std::string& n : {ig.a, ig.b}) {
+      if (n != "tool" && findLink(chain, n) < 0) {
+        throw ConfigError(ig.file, ig.line, "self_collision.ignore names '" + n + "', which is not a link between " +
+                                                d.base_link + " and " + d.tip_link + " (or 'tool')");
+      }
+    }
+  }
+  auto ignored = [&](const std::string& a, const std::string& b) {
+    for (const SelfIgnoreDescription& ig : d.self_ignore) {
+      if ((ig.a == a && ig.b == b) || (ig.a == b && ig.b == a)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    for (std::size_t j = i + 1; j < body.size(); ++j) {
+      if (std::abs(body[i] - body[j]) < 2 || ignored(names[i], names[j])) continue;
+      if (!c.self_pairs.push_back({static_cast<int>(i), static_cast<int>(j)})) {
+        throw ConfigError(d.file, d.link_hull_line, "self-collision: the link hull makes more than " +
+                                                   std::to_string(D::kSelfPairs) +
+                                                   " sphere pairs (Dims::kSelfPairs): fewer spheres, or ignore pairs of "
+                                                   "links the geometry keeps apart (self_collision.ignore)");
+      }
+    }
+  }
+}
 
 /// Checks every count against D and builds the deployment's objects (the model and the
 /// URDF are loaded here). Throws ConfigError naming the count that differs.
@@ -141,6 +224,7 @@ template <class D>
   for (std::size_t i = 0; i < d.tool_hull.size(); ++i) c.tool_hull.spheres[i] = {d.tool_hull[i].centre, d.tool_hull[i].radius};
   c.traj_hull.count = static_cast<int>(d.traj_hull.size());
   for (std::size_t i = 0; i < d.traj_hull.size(); ++i) c.traj_hull.spheres[i] = {d.traj_hull[i].centre, d.traj_hull[i].radius};
+  toLinkHull<D>(d, t->chain, c);
   if (d.instances.empty()) {
     for (int h = 0; h < D::kBumps; ++h) {
       c.instance_s[static_cast<std::size_t>(h)] = t->deformation.centres()[static_cast<std::size_t>(h)];

@@ -17,6 +17,8 @@ struct DimsBase {
   static constexpr int kSamples = 100;        ///< K, samples of the learned model
   static constexpr int kToolHullSpheres = 4;  ///< spheres on the tool frame
   static constexpr int kTrajHullSpheres = 3;  ///< spheres per trajectory instance (H instances)
+  static constexpr int kLinkHullSpheres = 40; ///< spheres on the arm's links, maximum (issue 18)
+  static constexpr int kSelfPairs = 320;      ///< self-collision sphere pairs, maximum
   static constexpr int kSkinCells = 16;       ///< proximity cells, maximum
   static constexpr int kConvexObstacles = 8;  ///< libccd obstacles, maximum
   static constexpr int kCloudCapacity = 131072;  ///< points in the point-cloud index

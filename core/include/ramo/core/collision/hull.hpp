@@ -10,6 +10,7 @@
 #include <array>
 
 #include "ramo/core/chain.hpp"
+#include "ramo/core/fixed_vector.hpp"
 #include "ramo/core/so3.hpp"
 
 namespace ramo::collision {
@@ -33,6 +34,28 @@ struct SphereHull {
   static constexpr int kCapacity = N;
   std::array<HullSphere, static_cast<std::size_t>(N)> spheres{};
   int count = 0;
+};
+
+/// A sphere on one link of the arm (issue 18, "link hulls"): centre in the frame of chain
+/// body `body` (1..NJ; the link frames of the URDF are folded into it by the loader), m.
+struct LinkSphere {
+  int body = 1;
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+};
+
+/// Up to N spheres on the arm's links, checked against the cloud and the obstacles like the
+/// tool hull, and against each other (self-collision) in the pairs of SelfPair.
+template <int N>
+using LinkHull = FixedVector<LinkSphere, static_cast<std::size_t>(N)>;
+
+/// A pair of spheres that must keep apart (self-collision). Indices into the arm's sphere
+/// list [link hull spheres | tool hull spheres]: a < link_count is a link sphere, otherwise
+/// the tool hull's sphere a - link_count. The loader builds the pairs of spheres on bodies
+/// at least two joints apart, less the pairs a robot's geometry keeps apart by
+/// construction (its sphere file's `self_collision.ignore`).
+struct SelfPair {
+  int a = 0, b = 0;
 };
 
 /// The hull's spheres placed at `frame` (frame in world): out[i].centre = frame * sphere_i.centre.

@@ -11,7 +11,11 @@
 ///   5  sdot = v_s               soft equality, w5; v_s a reactive trapezoid (eq. 18)
 ///   6  task frame follows f     soft equality, 3 position + 3 orientation rows, w6 (eq. 19-20)
 ///   7  hull distances >= d_th   soft inequality (one slack each), tool hull w_tool, trajectory
-///                               hull w_traj (eq. 21-22); the kMaxDistanceRows nearest are kept
+///                               hull w_traj (eq. 21-22); the kMaxDistanceRows nearest are kept.
+///                               Beyond the paper (issue 18): the link hull (spheres on every
+///                               link of the arm) against the cloud and the obstacles, and
+///                               self-collision between spheres on bodies two or more joints
+///                               apart, with the tool hull's weights and safety layer
 ///   8  joint limits             hard bounds on qdot: velocity limit, stoppable position limit and
 ///                               the acceleration limit from the last command (no jumps)
 ///      skin proximity           soft inequality w_skin: a cell that senses something nearer
@@ -149,6 +153,11 @@ struct ControllerConfig {
   bool goal_instance = false;
   collision::SphereHull<D::kToolHullSpheres> tool_hull;   ///< on the tool (task) frame
   collision::SphereHull<D::kTrajHullSpheres> traj_hull;   ///< on the frames of the H instances
+  /// Spheres on the arm's links (issue 18): rows like the tool hull's, with its gains and
+  /// safety layer, against the cloud and the obstacles. Empty: only the tool is checked.
+  collision::LinkHull<D::kLinkHullSpheres> link_hull;
+  /// Self-collision: sphere pairs over [link_hull | tool_hull] that must keep d_th apart.
+  FixedVector<collision::SelfPair, static_cast<std::size_t>(D::kSelfPairs)> self_pairs;
   std::array<double, static_cast<std::size_t>(D::kBumps)> instance_s{};  ///< s of the H instances
   int skin_count = 0;
   std::array<SkinCellConfig, static_cast<std::size_t>(D::kSkinCells)> skin{};
@@ -213,6 +222,9 @@ struct ControllerOutputs {
   double tracking_rotation = 0.0;       ///< |log(R_tool R_f^T)|, rad: the orientation's lag behind f(s)
   double min_tool_distance = std::numeric_limits<double>::infinity();  ///< m, over rows kept
   double min_traj_distance = std::numeric_limits<double>::infinity();  ///< m
+  double min_link_distance = std::numeric_limits<double>::infinity();  ///< m, link hull to the cloud and obstacles
+  int closest_link_body = -1;     ///< chain body of the link sphere at min_link_distance (-1: none within reach)
+  double min_self_distance = std::numeric_limits<double>::infinity();  ///< m, over the self-collision pairs
   double min_skin_distance = std::numeric_limits<double>::infinity();  ///< m, valid cells
   double obstacle_rate = 0.0;     ///< m/s, the fastest closing rate fed forward (<= 0)
   double sigma_min = 0.0;         ///< smallest singular value of the tool Jacobian
@@ -248,9 +260,11 @@ enum class RowFamily : std::uint8_t {
   kLatentPrior,        ///< ours: chi_lm towards the PPCA prior mean 0
   kDamping,            ///< ours: singularity damping of qdot (value: lambda^2)
   kJointLimit,         ///< ours: joint-limit damper (value: distance to the nearer limit)
+  kLinkDistance,       ///< 7 beyond the paper: a link-hull sphere's distance (issue 18)
+  kSelfDistance,       ///< 7 beyond the paper: two arm spheres' distance (self-collision)
 };
 /// Number of RowFamily values (keep equal to the last one + 1): sizes tables indexed by family.
-inline constexpr std::size_t kRowFamilyCount = static_cast<std::size_t>(RowFamily::kJointLimit) + 1;
+inline constexpr std::size_t kRowFamilyCount = static_cast<std::size_t>(RowFamily::kSelfDistance) + 1;
 
 /// One row as it entered the QP: the task expression's value e, its gain k, and its
 /// Jacobian over [qdot, chidot], so that de/dt = coeffs [qdot; chidot] (tests check this
@@ -337,8 +351,9 @@ class Controller {
   struct DistanceCandidate {
     double distance = 0.0;
     Eigen::Matrix<double, 1, kV> row;  ///< over [qdot, chidot]
-    bool tool = true;
+    RowFamily family = RowFamily::kToolDistance;  ///< tool, link, self or trajectory distance
     double rate = 0.0;  ///< m/s, the obstacle's closing rate (<= 0), fed forward
+    int body = -1;      ///< the link sphere's body (kLinkDistance)
   };
   using RowV = Eigen::Matrix<double, 1, kV>;
 
@@ -352,7 +367,10 @@ class Controller {
     r.coeffs = coeffs;
   }
   void evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const;
-  void addDistanceCandidate(double d, const RowV& row, bool tool, double rate = 0.0);
+  void addDistanceCandidate(double d, const RowV& row, RowFamily family, double rate = 0.0, int body = -1);
+  /// Rows of one sphere on body `body` (world centre ws) against the cloud and the
+  /// obstacles; `track` is its slot in tracks_.
+  void collectArmSphere(const Inputs& in, int body, const collision::WorldSphere& ws, int track, RowFamily family);
   double trackSphere(int sphere, const Inputs& in, const collision::WorldSphere& ws, const collision::Proximity* prox);
   /// r = min(1, sigma_min / damping_zone): where sigma_min lies in the damping zone.
   void addDamping(double r, const VecJ& v_min, Outputs& out);
@@ -369,6 +387,16 @@ class Controller {
   }
   qp::BuildStatus build_error_ = qp::BuildStatus::kOk;
   void collectToolHull(const Inputs& in);
+  void collectLinkHull(const Inputs& in);
+  /// Self-collision rows; needs collectToolHull() and collectLinkHull() first (arm_spheres_).
+  void collectSelfPairs();
+  /// Distance of self pair `p` at the current arm_spheres_ (m), and its unit normal a <- b.
+  double selfPairDistance(const collision::SelfPair& p, Vec3& n) const;
+  /// Places every arm sphere [link hull | tool hull] at the current kinematics.
+  void placeArmSpheres();
+  [[nodiscard]] int armSphereBody(int i) const {
+    return i < static_cast<int>(config_.link_hull.size()) ? config_.link_hull[static_cast<std::size_t>(i)].body : kJ;
+  }
   void collectTrajectoryHull(const Inputs& in);
   void fallbackCommand(const Inputs& in, Outputs& out);
   void fillOutputs(const Inputs& in, Outputs& out);
@@ -410,7 +438,7 @@ class Controller {
     Vec3 point = Vec3::Zero();
     double rate = 0.0;  ///< m/s
   };
-  std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres)> tracks_{};
+  std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres + D::kLinkHullSpheres)> tracks_{};
   /// Per skin cell: the last sample (its time and distance) and the filtered approach speed
   /// of the person it senses.
   struct SkinTrack {
@@ -426,10 +454,14 @@ class Controller {
   manifold::GoalPose<kT> goal_;
   manifold::ManifoldRows<kT> manifold_rows_;
   traj::TrajectoryPoint<kM, kH> here_, end_, inst_;
-  std::array<DistanceCandidate, static_cast<std::size_t>(D::kMaxDistanceRows * 4)> candidates_;
-  std::array<int, static_cast<std::size_t>(D::kMaxDistanceRows * 4)> order_{};
+  static constexpr std::size_t kCandidateCapacity = static_cast<std::size_t>(D::kMaxDistanceRows * 8);
+  std::array<DistanceCandidate, kCandidateCapacity> candidates_;
+  std::array<int, kCandidateCapacity> order_{};
   int candidate_count_ = 0;
-  double min_tool_ = 0.0, min_traj_ = 0.0;
+  double min_tool_ = 0.0, min_traj_ = 0.0, min_link_ = 0.0, min_self_ = 0.0;
+  int closest_link_body_ = -1;
+  /// Arm spheres [link hull | tool hull] in the world this cycle.
+  std::array<collision::WorldSphere, static_cast<std::size_t>(D::kLinkHullSpheres + D::kToolHullSpheres)> arm_spheres_{};
   Log log_;
   Problem problem_;
   Builder builder_;

@@ -58,6 +58,15 @@ ControllerStatus Controller<D>::configure(const Chain<kJ>& chain, const Model& m
       config.traj_hull.count > D::kTrajHullSpheres) {
     return ControllerStatus::kBadConfig;
   }
+  const int arm_spheres = static_cast<int>(config.link_hull.size()) + config.tool_hull.count;
+  for (const collision::LinkSphere& ls : config.link_hull) {
+    if (ls.body < 1 || ls.body > kJ || !ls.centre.allFinite() || !(ls.radius > 0.0) || !std::isfinite(ls.radius)) {
+      return ControllerStatus::kBadConfig;
+    }
+  }
+  for (const collision::SelfPair& p : config.self_pairs) {
+    if (p.a < 0 || p.b < 0 || p.a >= arm_spheres || p.b >= arm_spheres || p.a == p.b) return ControllerStatus::kBadConfig;
+  }
   for (double s : config.instance_s) {
     if (!(s >= 0.0 && s <= 1.0)) return ControllerStatus::kBadConfig;
   }
@@ -126,6 +135,12 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   if (!in.q.allFinite() || !detail::finitePose(in.object)) return ControllerStatus::kNonFiniteStart;
   forwardKinematics(chain_, kin_, in.q);
   const Pose tool0 = kin_.tool;
+  // configure() checked the pairs; here config_ is the configured one.
+  placeArmSpheres();
+  for (const collision::SelfPair& p : config_.self_pairs) {
+    Vec3 n;
+    if (selfPairDistance(p, n) < 0.0) return ControllerStatus::kSelfCollision;
+  }
   orientation_.setStart(tool0.R);
   manifold::setInitialTaskFrame(manifold_, in.object.R, tool0.R);
   model_frame_ = config_.model_in_object_frame ? in.object * config_.model_reference.inverse() : Pose::identity();
@@ -197,7 +212,7 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
 }
 
 template <class D>
-void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool, double rate) {
+void Controller<D>::addDistanceCandidate(double d, const RowV& row, RowFamily family, double rate, int body) {
   if (candidate_count_ >= static_cast<int>(candidates_.size())) {
     // Full: replace the farthest candidate if this one is nearer.
     int far = 0;
@@ -207,45 +222,110 @@ void Controller<D>::addDistanceCandidate(double d, const RowV& row, bool tool, d
       }
     }
     if (candidates_[static_cast<std::size_t>(far)].distance <= d) return;
-    candidates_[static_cast<std::size_t>(far)] = DistanceCandidate{d, row, tool, rate};
+    candidates_[static_cast<std::size_t>(far)] = DistanceCandidate{d, row, family, rate, body};
   } else {
-    candidates_[static_cast<std::size_t>(candidate_count_++)] = DistanceCandidate{d, row, tool, rate};
+    candidates_[static_cast<std::size_t>(candidate_count_++)] = DistanceCandidate{d, row, family, rate, body};
   }
-  if (tool) {
-    min_tool_ = std::min(min_tool_, d);
-  } else {
-    min_traj_ = std::min(min_traj_, d);
+  switch (family) {
+    case RowFamily::kToolDistance: min_tool_ = std::min(min_tool_, d); break;
+    case RowFamily::kLinkDistance:
+      if (d < min_link_) {
+        min_link_ = d;
+        closest_link_body_ = body;
+      }
+      break;
+    case RowFamily::kSelfDistance: min_self_ = std::min(min_self_, d); break;
+    default: min_traj_ = std::min(min_traj_, d); break;
+  }
+}
+
+template <class D>
+void Controller<D>::placeArmSpheres() {
+  const int nl = static_cast<int>(config_.link_hull.size());
+  for (int i = 0; i < nl; ++i) {
+    const collision::LinkSphere& ls = config_.link_hull[static_cast<std::size_t>(i)];
+    auto& ws = arm_spheres_[static_cast<std::size_t>(i)];
+    ws.centre = kin_.body[static_cast<std::size_t>(ls.body)] * ls.centre;
+    ws.radius = ls.radius;
+  }
+  for (int i = 0; i < config_.tool_hull.count; ++i) {
+    auto& ws = arm_spheres_[static_cast<std::size_t>(nl + i)];
+    ws.centre = kin_.tool * config_.tool_hull.spheres[static_cast<std::size_t>(i)].centre;
+    ws.radius = config_.tool_hull.spheres[static_cast<std::size_t>(i)].radius;
+  }
+}
+
+template <class D>
+void Controller<D>::collectArmSphere(const Inputs& in, int body, const collision::WorldSphere& ws, int track,
+                                     RowFamily family) {
+  const double reach = config_.d_th + config_.influence;
+  RowV row;
+  Eigen::Matrix<double, 1, kJ> rj;
+  collision::Proximity prox;
+  const bool near = in.cloud != nullptr && in.cloud->query(ws, reach, prox);
+  const double rate = trackSphere(track, in, ws, near ? &prox : nullptr);
+  if (near) {
+    collision::distanceRowJoints(kin_, chain_, body, ws.centre, prox.gradient, rj);
+    row.setZero();
+    row.template head<kJ>() = rj;
+    addDistanceCandidate(prox.distance, row, family, rate, body);
+  }
+  for (int o = 0; o < in.obstacle_count; ++o) {
+    if (collision::distance(ws, in.obstacles[o], reach, prox)) {
+      collision::distanceRowJoints(kin_, chain_, body, ws.centre, prox.gradient, rj);
+      row.setZero();
+      row.template head<kJ>() = rj;
+      addDistanceCandidate(prox.distance, row, family, 0.0, body);
+    }
   }
 }
 
 template <class D>
 void Controller<D>::collectToolHull(const Inputs& in) {
+  const int nl = static_cast<int>(config_.link_hull.size());
+  for (int i = 0; i < config_.tool_hull.count; ++i) {
+    collectArmSphere(in, kJ, arm_spheres_[static_cast<std::size_t>(nl + i)], i, RowFamily::kToolDistance);
+  }
+}
+
+template <class D>
+void Controller<D>::collectLinkHull(const Inputs& in) {
+  // The link spheres' tracks follow the tool's (slots kToolHullSpheres + i).
+  const int nl = static_cast<int>(config_.link_hull.size());
+  for (int i = 0; i < nl; ++i) {
+    collectArmSphere(in, config_.link_hull[static_cast<std::size_t>(i)].body, arm_spheres_[static_cast<std::size_t>(i)],
+                     D::kToolHullSpheres + i, RowFamily::kLinkDistance);
+  }
+}
+
+template <class D>
+double Controller<D>::selfPairDistance(const collision::SelfPair& p, Vec3& n) const {
+  const auto& a = arm_spheres_[static_cast<std::size_t>(p.a)];
+  const auto& b = arm_spheres_[static_cast<std::size_t>(p.b)];
+  const Vec3 ab = a.centre - b.centre;
+  const double len = ab.norm();
+  // Coincident centres (only in a broken configuration): any unit normal; the row still
+  // asks the two apart.
+  n = len > 1e-12 ? Vec3(ab / len) : Vec3::UnitZ();
+  return len - a.radius - b.radius;
+}
+
+template <class D>
+void Controller<D>::collectSelfPairs() {
+  // d = |c_a - c_b| - r_a - r_b between two spheres on the arm: dd/dq = n' (J_a - J_b), n the
+  // unit vector from c_b to c_a; nothing outside the arm moves it, so no rate is fed forward.
   const double reach = config_.d_th + config_.influence;
-  const auto& hull = config_.tool_hull;
   RowV row;
-  Eigen::Matrix<double, 1, kJ> rj;
-  for (int i = 0; i < hull.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    collision::WorldSphere ws;
-    ws.centre = kin_.tool * hull.spheres[k].centre;
-    ws.radius = hull.spheres[k].radius;
-    collision::Proximity prox;
-    const bool near = in.cloud != nullptr && in.cloud->query(ws, reach, prox);
-    const double rate = trackSphere(i, in, ws, near ? &prox : nullptr);
-    if (near) {
-      collision::distanceRowJoints(kin_, chain_, kJ, ws.centre, prox.gradient, rj);
-      row.setZero();
-      row.template head<kJ>() = rj;
-      addDistanceCandidate(prox.distance, row, true, rate);
-    }
-    for (int o = 0; o < in.obstacle_count; ++o) {
-      if (collision::distance(ws, in.obstacles[o], reach, prox)) {
-        collision::distanceRowJoints(kin_, chain_, kJ, ws.centre, prox.gradient, rj);
-        row.setZero();
-        row.template head<kJ>() = rj;
-        addDistanceCandidate(prox.distance, row, true);
-      }
-    }
+  Eigen::Matrix<double, 3, kJ> Ja, Jb;
+  for (const collision::SelfPair& p : config_.self_pairs) {
+    Vec3 n;
+    const double d = selfPairDistance(p, n);
+    if (!(d < reach)) continue;
+    pointJacobianLinear(kin_, chain_, armSphereBody(p.a), arm_spheres_[static_cast<std::size_t>(p.a)].centre, Ja);
+    pointJacobianLinear(kin_, chain_, armSphereBody(p.b), arm_spheres_[static_cast<std::size_t>(p.b)].centre, Jb);
+    row.setZero();
+    row.template head<kJ>() = n.transpose() * (Ja - Jb);
+    addDistanceCandidate(d, row, RowFamily::kSelfDistance);
   }
 }
 
@@ -402,7 +482,8 @@ void Controller<D>::collectTrajectoryHull(const Inputs& in) {
         row.template segment<kTraj>(kJ + kIdxLm) = prox.gradient.transpose() * inst_.position.dp_dchi;
         row.template segment<kAm>(kJ + kIdxAm) = -(prox.gradient.transpose() * so3::hat(arm) * dw_am);
         // The instance moves with a model in the object frame: dd/dt = grad . v_frame(c).
-        addDistanceCandidate(prox.distance, row, false, std::min(0.0, prox.gradient.dot(frameVelocity(ws.centre, in.object))));
+        addDistanceCandidate(prox.distance, row, RowFamily::kTrajDistance,
+                             std::min(0.0, prox.gradient.dot(frameVelocity(ws.centre, in.object))));
       };
       collision::Proximity prox;
       if (in.cloud != nullptr && in.cloud->query(ws, reach, prox)) emit(prox);
@@ -444,8 +525,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.stalled = false;
   out.distance_rows = out.distance_candidates = out.skin_rows = 0;
   out.qp_iterations = 0;
-  out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = out.skin_sdot_max =
-      std::numeric_limits<double>::infinity();
+  out.min_tool_distance = out.min_traj_distance = out.min_skin_distance = out.skin_sdot_max = out.min_link_distance =
+      out.min_self_distance = std::numeric_limits<double>::infinity();
+  out.closest_link_body = -1;
   out.obstacle_rate = out.sigma_min = out.damping = out.person_speed = 0.0;
   build_error_ = qp::BuildStatus::kOk;
   if (!started_) {
@@ -667,8 +749,12 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   lap(build_before);
   // 7: hull distances >= d_th; the kMaxDistanceRows nearest become soft inequalities.
   candidate_count_ = 0;
-  min_tool_ = min_traj_ = std::numeric_limits<double>::infinity();
+  min_tool_ = min_traj_ = min_link_ = min_self_ = std::numeric_limits<double>::infinity();
+  closest_link_body_ = -1;
+  placeArmSpheres();
   collectToolHull(in);
+  collectLinkHull(in);
+  collectSelfPairs();
   collectTrajectoryHull(in);
   out.distance_candidates = candidate_count_;
   for (int i = 0; i < candidate_count_; ++i) order_[static_cast<std::size_t>(i)] = i;
@@ -686,10 +772,12 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   double retreat = 0.0;
   for (int i = 0; i < keep; ++i) {
     const DistanceCandidate& c = candidates_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
-    const double k = c.tool ? g.k_tool : g.k_traj;
-    double w = c.tool ? g.w_tool : g.w_traj;
+    // The arm's rows (tool, links, self) share the tool hull's gains and safety layer.
+    const bool arm = c.family != RowFamily::kTrajDistance;
+    const double k = arm ? g.k_tool : g.k_traj;
+    double w = arm ? g.w_tool : g.w_traj;
     double lower = -k * (c.distance - config_.d_th);
-    if (c.tool) {
+    if (arm) {
       // Safety layer: below d_th the row tightens and its weight rises to w_safe at d_safe;
       // the obstacle's closing rate is fed forward (eq. 12's -de/dt).
       const double d_safe = g.safe_fraction * config_.d_th;
@@ -705,12 +793,12 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
         retreat = std::max(retreat, std::clamp(1.0 - ttc / kRetreatHorizon, 0.0, 1.0));
       }
     }
-    if (!c.tool) lower -= c.rate;
+    if (!arm) lower -= c.rate;
     const qp::BuildStatus st = b.addSoftInequality(c.row, lower, qp::kInf, w);
     status(st, out);
     if (st == qp::BuildStatus::kOk) {
       ++out.distance_rows;
-      logRow(c.tool ? RowFamily::kToolDistance : RowFamily::kTrajDistance, c.distance, k, c.row);
+      logRow(c.family, c.distance, k, c.row);
     }
   }
   if (retreat > 0.0) {
@@ -724,8 +812,11 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   }
   out.min_tool_distance = min_tool_;
   out.min_traj_distance = min_traj_;
+  out.min_link_distance = min_link_;
+  out.closest_link_body = closest_link_body_;
+  out.min_self_distance = min_self_;
   lap(out.timing.distances);
-  if (std::min(min_tool_, min_traj_) < config_.d_th) out.faults.set(Fault::kClearance);
+  if (std::min({min_tool_, min_traj_, min_link_, min_self_}) < config_.d_th) out.faults.set(Fault::kClearance);
 
   // 8: the skin, speed and separation monitoring in the spirit of ISO/TS 15066 (docs/controller.md
   // "The skin protects people"). For every cell within its influence, with S_p its protective

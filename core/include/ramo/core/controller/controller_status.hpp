@@ -12,6 +12,7 @@ enum class [[nodiscard]] ControllerStatus : int {
   kNotConfigured = -3,
   kNonFiniteStart = -4,   ///< start() got non-finite q or object pose
   kBadGoal = -5,          ///< start(): the goal pose on the manifold is not finite (e.g. an absurd surface size)
+  kSelfCollision = -6,    ///< start(): two arm spheres that must keep apart overlap at the start posture
 };
 [[nodiscard]] const char* toString(ControllerStatus s);
 
