@@ -14,7 +14,9 @@
 # The J1 column of the shoulder is left out: it stands on the mount and turns in place.
 #
 # Self-collision: every pair of spheres on bodies two or more joints apart is checked (270
-# pairs with a 4-sphere tool hull), except
+# pairs with a 4-sphere tool hull), less the 11 pairs whose distance no joint changes (the
+# loader finds them by sampling postures: e.g. the wrist-1 housing, on the wrist-1 axis, and
+# the wrist-2 frame's origin, which only turns about it), and except
 #   - wrist_1_link with the tool: the tool hull's flange sphere and the wrist-2 housing come
 #     within -14 mm only by the spheres' inflation (sampled over 4000 postures); the wrist
 #     cannot fold the flange onto its own housing.

@@ -14,7 +14,7 @@ plant:
   drive_lag: 0.003
 scene:
   boxes:
-    - {name: table, size: [0.6, 0.8, 0.05], position: [0.75, 0.0, 0.125]}
+    - {name: table, size: [0.3, 0.3, 0.05], position: [0.70, 0.0, 0.125]}   # a stand: a wider table puts its corner where the upper arm must pass
 obstacles:
   - name: crossing_sphere
     shape: sphere

@@ -73,9 +73,14 @@ class TaskParser : public YamlReader {
       d.self_collision = boolean(n, where);
       return;
     }
-    if (!n.IsMap()) fail(n, where + " must be false or {ignore: [[link_a, link_b], ...]}");
-    allowKeys(n, {"ignore"}, where);
-    const YAML::Node ig = required(n, "ignore", where);
+    if (!n.IsMap()) fail(n, where + " must be false or {threshold: m, ignore: [[link_a, link_b], ...]}");
+    allowKeys(n, {"ignore", "threshold"}, where);
+    if (n["threshold"].IsDefined()) {
+      d.self_threshold = within(n["threshold"], where + ".threshold (m)", 0.0, 0.1,
+                                "the arm's spheres already cover its links: a few millimetres keep them apart");
+    }
+    if (!n["ignore"].IsDefined()) return;
+    const YAML::Node ig = n["ignore"];
     if (!ig.IsSequence()) fail(ig, where + ".ignore must be a list of [link_a, link_b] pairs");
     for (std::size_t i = 0; i < ig.size(); ++i) {
       const std::string w = where + ".ignore[" + std::to_string(i) + "]";

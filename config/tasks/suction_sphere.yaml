@@ -34,6 +34,7 @@ model:
     position: [0.547, 0.098, 0.081]
     rpy: [0.0, 0.0, 0.0]
 hulls:
+  links: ../robots/ur10e.spheres.yaml   # the arm's links (issue 18): fit and self-collision pairs in that file
   tool:                            # cup and shaft, up the tool from the lip
     - {centre: [0.0, 0.0, -0.02], radius: 0.025}
     - {centre: [0.0, 0.0, -0.06], radius: 0.03}

@@ -14,7 +14,7 @@ initial:
   seed: [0.0, -1.6, 1.6, -1.571, -1.571, 0.0]
 scene:
   boxes:
-    - {name: table, size: [0.6, 0.8, 0.05], position: [0.75, 0.0, 0.125]}
+    - {name: table, size: [0.3, 0.3, 0.05], position: [0.70, 0.0, 0.125]}   # a stand: a wider table puts its corner where the upper arm must pass
 obstacles:
   - name: goal_blocker
     shape: sphere

@@ -14,7 +14,7 @@ plant:
   drive_lag: 0.003
 scene:
   boxes:
-    - {name: table, size: [0.6, 0.8, 0.05], position: [0.75, 0.0, 0.125]}
+    - {name: table, size: [0.3, 0.3, 0.05], position: [0.70, 0.0, 0.125]}   # a stand: a wider table puts its corner where the upper arm must pass
 sensors:
   cloud: {rate: 30, points_per_m2: 3000, noise: 0.001, seed: 11}
   object_pose: {rate: 30, position_noise: 0.0001, seed: 12}

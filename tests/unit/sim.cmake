@@ -33,12 +33,12 @@ if(RAMO_BUILD_TOOLS AND NOT RAMO_SANITIZED)
   add_test(NAME cli_sim_singularity_yields COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_singularity_yields.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/singularity_yields --quiet)
   set_tests_properties(cli_sim_singularity_yields PROPERTIES LABELS "unit;sim")
-  # Ground truth over the whole arm (session 9): A0's upper arm sweeps through the table's
-  # corner; the run must say so (tests/data/sim_arm_through_table.yaml).
-  add_test(NAME cli_sim_arm_through_table COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_arm_through_table.yaml
-           --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/arm_through_table --quiet)
-  set_tests_properties(cli_sim_arm_through_table PROPERTIES LABELS "unit;sim"
-                       PASS_REGULAR_EXPRESSION "min_arm_clearance: -0\\.08[0-9]+ m \\(upper_arm_link\\)")
+  # The link hull (issue 18): A0 on its old wide table, whose corner lies where the upper arm
+  # must pass (8.8 cm deep before the link hull); the arm goes round it to the goal, no link in
+  # contact (tests/data/sim_arm_round_table.yaml).
+  add_test(NAME cli_sim_arm_round_table COMMAND ramo sim ${PROJECT_SOURCE_DIR}/tests/data/sim_arm_round_table.yaml
+           --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/arm_round_table --quiet)
+  set_tests_properties(cli_sim_arm_round_table PROPERTIES LABELS "unit;sim")
   # The point cloud's age (session 9): a camera stall holds the approach ("point cloud
   # stale") and it resumes; a stall for good stops safely after hold_timeout.
   foreach(c hold stop)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include <filesystem>
@@ -118,8 +119,28 @@ TEST(TaskLoader, LinkHullFromTheRobotsSphereFileWithItsSelfPairs) {
       if (std::abs(body[i] - body[j]) >= 2 && !(body[i] == 4 && body[j] == 6)) ++expected;
     }
   }
-  EXPECT_EQ(static_cast<int>(c.self_pairs.size()), expected);
   EXPECT_EQ(expected, 270);
+  // Less the 11 pairs no joint changes, e.g. the top of the wrist-1 housing (on the wrist-1
+  // axis) with the wrist-2 frame's origin, which only turns about that axis (1.56 cm apart for
+  // ever: a row held active through a whole run, seen in B).
+  EXPECT_EQ(static_cast<int>(c.self_pairs.size()), 259);
+  auto sphere = [&](int b, const Vec3& centre) {
+    for (std::size_t i = 0; i < c.link_hull.size(); ++i) {
+      if (c.link_hull[i].body == b && (c.link_hull[i].centre - centre).norm() < 1e-3) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  auto paired = [&](int x, int y) {
+    for (const auto& p : c.self_pairs) {
+      if ((p.a == x && p.b == y) || (p.a == y && p.b == x)) return true;
+    }
+    return false;
+  };
+  const int housing_top = sphere(3, Vec3(-0.5716, 0.0, 0.2)), wrist2_origin = sphere(5, Vec3::Zero());
+  const int tube_mid = sphere(3, Vec3(-0.2858, 0.0, 0.045)), wrist2_far = sphere(5, Vec3(0.0, 0.09, 0.0));
+  ASSERT_GE(std::min({housing_top, wrist2_origin, tube_mid, wrist2_far}), 0);
+  EXPECT_FALSE(paired(housing_top, wrist2_origin)) << "a pair at a fixed distance is checked";
+  EXPECT_TRUE(paired(tube_mid, wrist2_far)) << "the wrist folding onto the forearm is not checked";
   auto ctl = std::make_unique<Controller<SuctionDims>>();
   EXPECT_EQ(ctl->configure(task->chain, task->model, task->deformation, task->manifold, c), ControllerStatus::kOk);
   // self_collision: false keeps the link rows and drops the pairs.

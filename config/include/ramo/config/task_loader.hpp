@@ -6,6 +6,8 @@
 /// K and M of the model, H bumps, tool DOF, hull spheres, skin cells) are checked by
 /// toTask<D>() with a message naming the count that differs.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -72,6 +74,7 @@ struct TaskDescription {
   std::vector<double> instances;          ///< empty: the bump centres
   std::vector<LinkSphereDescription> link_hull;   ///< hulls.links (empty: none)
   bool self_collision = true;                     ///< check the arm's spheres against each other
+  double self_threshold = 0.005;                  ///< m, d_th of the self-collision rows
   std::vector<SelfIgnoreDescription> self_ignore;
   std::string link_hull_file;                     ///< where the link spheres came from
   int link_hull_line = 0;                         ///< of hulls.links in the task file
@@ -103,12 +106,14 @@ struct Task {
 
 /// The link hull and the self-collision pairs of `c` from `d` (toTask's part for them): each
 /// sphere moved into its chain body's frame, the pairs of spheres on bodies at least two
-/// joints apart (the tool hull's on the last body) less `self_ignore`. Throws ConfigError
+/// joints apart (the tool hull's on the last body) less `self_ignore` and less the pairs whose
+/// distance no joint changes (found by sampling postures). Throws ConfigError
 /// (the sphere's file and line) for a link off the chain, the base link, or a count over D's.
 template <class D>
 void toLinkHull(const TaskDescription& d, const Chain<D::kJoints>& chain, ControllerConfig<D>& c) {
   c.link_hull.clear();
   c.self_pairs.clear();
+  c.self_threshold = d.self_threshold;
   std::vector<std::string> names;  // per arm sphere [links | tool], for the ignore list
   for (const LinkSphereDescription& s : d.link_hull) {
     const int link = findLink(chain, s.link);
@@ -149,9 +154,45 @@ void toLinkHull(const TaskDescription& d, const Chain<D::kJoints>& chain, Contro
     }
     return false;
   };
+  // A pair whose distance no joint changes carries no information, and where it lies within
+  // d_th it would hold a row active for ever: a sphere on a joint's axis and one that only turns
+  // about that axis (the UR wrist-1 housing and the wrist-2 frame's origin). Such pairs are
+  // found by sampling kFixedSamples postures (a deterministic low-discrepancy set over the
+  // joint ranges, at most a turn each) and dropped when their distance varies by < 1 mm.
+  constexpr int kFixedSamples = 64;
+  const std::size_t n_arm = body.size();
+  std::vector<double> d_min(n_arm * n_arm, 1e300), d_max(n_arm * n_arm, -1e300);
+  {
+    ChainData<D::kJoints> kin;
+    typename Chain<D::kJoints>::VecJ q;
+    std::vector<Vec3> w(n_arm);
+    for (int k = 0; k < kFixedSamples; ++k) {
+      for (int j = 0; j < D::kJoints; ++j) {
+        // Weyl sequence: frac(k * sqrt(prime_j)), the joint range clipped to one turn about its middle.
+        const double primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+        const double f = std::fmod((k + 1) * std::sqrt(primes[j % 12]), 1.0);
+        const double mid = 0.5 * (chain.lower[j] + chain.upper[j]);
+        const double half = std::min(0.5 * (chain.upper[j] - chain.lower[j]), 3.141592653589793);
+        q[j] = mid + (2.0 * f - 1.0) * half;
+      }
+      forwardKinematics(chain, kin, q);
+      for (std::size_t i = 0; i < n_arm; ++i) {
+        w[i] = i < c.link_hull.size() ? Vec3(kin.body[static_cast<std::size_t>(body[i])] * c.link_hull[i].centre)
+                                      : Vec3(kin.tool * c.tool_hull.spheres[i - c.link_hull.size()].centre);
+      }
+      for (std::size_t i = 0; i < n_arm; ++i) {
+        for (std::size_t j = i + 1; j < n_arm; ++j) {
+          const double dist = (w[i] - w[j]).norm();
+          d_min[i * n_arm + j] = std::min(d_min[i * n_arm + j], dist);
+          d_max[i * n_arm + j] = std::max(d_max[i * n_arm + j], dist);
+        }
+      }
+    }
+  }
   for (std::size_t i = 0; i < body.size(); ++i) {
     for (std::size_t j = i + 1; j < body.size(); ++j) {
       if (std::abs(body[i] - body[j]) < 2 || ignored(names[i], names[j])) continue;
+      if (d_max[i * n_arm + j] - d_min[i * n_arm + j] < 1e-3) continue;  // fixed by the geometry
       if (!c.self_pairs.push_back({static_cast<int>(i), static_cast<int>(j)})) {
         throw ConfigError(d.file, d.link_hull_line, "self-collision: the link hull makes more than " +
                                                    std::to_string(D::kSelfPairs) +

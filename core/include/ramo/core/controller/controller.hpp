@@ -123,6 +123,11 @@ struct ControllerConfig {
   double dt = 0.001;              ///< cycle period, s
   double d_th = 0.02;             ///< distance threshold of eq. (21)-(22), m
   double influence = 0.10;        ///< distances above d_th + influence give no row, m
+  /// d_th of the self-collision rows, m: their distances are the sphere model's own, exact, so
+  /// the cloud's sampling margin in d_th does not belong (the UR10e's wrist-1 and wrist-3
+  /// housing spheres sit 2.4 cm apart in the usual wrist posture: with d_th = 3 cm their row
+  /// held the wrist and the approach crawled). The spheres already cover the links with margin.
+  double self_threshold = 0.005;
   VecJ joint_acceleration = VecJ::Constant(5.0);  ///< rad/s^2 (deceleration for stops and limits)
   double goal_position_tol = 1e-3;     ///< m, monitor "goal reached"
   double goal_orientation_tol = 0.01;  ///< rad

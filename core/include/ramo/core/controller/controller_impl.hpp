@@ -48,7 +48,8 @@ ControllerStatus Controller<D>::configure(const Chain<kJ>& chain, const Model& m
     return ControllerStatus::kBadConfig;
   }
   if (!(config.dt > 0.0) || !(g.regularisation > 0.0) || !(config.profile.v_max > 0.0) ||
-      !(config.profile.a_max > 0.0) || !(config.d_th >= 0.0) || !(config.influence > 0.0)) {
+      !(config.profile.a_max > 0.0) || !(config.d_th >= 0.0) || !(config.influence > 0.0) ||
+      !(config.self_threshold >= 0.0)) {
     return ControllerStatus::kBadConfig;
   }
   for (int i = 0; i < kJ; ++i) {
@@ -314,7 +315,7 @@ template <class D>
 void Controller<D>::collectSelfPairs() {
   // d = |c_a - c_b| - r_a - r_b between two spheres on the arm: dd/dq = n' (J_a - J_b), n the
   // unit vector from c_b to c_a; nothing outside the arm moves it, so no rate is fed forward.
-  const double reach = config_.d_th + config_.influence;
+  const double reach = config_.self_threshold + config_.influence;
   RowV row;
   Eigen::Matrix<double, 3, kJ> Ja, Jb;
   for (const collision::SelfPair& p : config_.self_pairs) {
@@ -776,14 +777,16 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const bool arm = c.family != RowFamily::kTrajDistance;
     const double k = arm ? g.k_tool : g.k_traj;
     double w = arm ? g.w_tool : g.w_traj;
-    double lower = -k * (c.distance - config_.d_th);
+    // Self distances are the model's own, exact: their threshold has no sensing margin.
+    const double d_th = c.family == RowFamily::kSelfDistance ? config_.self_threshold : config_.d_th;
+    double lower = -k * (c.distance - d_th);
     if (arm) {
       // Safety layer: below d_th the row tightens and its weight rises to w_safe at d_safe;
       // the obstacle's closing rate is fed forward (eq. 12's -de/dt).
-      const double d_safe = g.safe_fraction * config_.d_th;
+      const double d_safe = g.safe_fraction * d_th;
       lower = std::max(lower, -g.k_safe * (c.distance - d_safe)) - c.rate;
-      if (c.distance < config_.d_th) {
-        const double a = std::clamp((config_.d_th - c.distance) / std::max(config_.d_th - d_safe, 1e-9), 0.0, 1.0);
+      if (c.distance < d_th) {
+        const double a = std::clamp((d_th - c.distance) / std::max(d_th - d_safe, 1e-9), 0.0, 1.0);
         w = g.w_tool + a * (g.w_safe - g.w_tool);
       }
       out.obstacle_rate = std::min(out.obstacle_rate, c.rate);
@@ -816,7 +819,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.closest_link_body = closest_link_body_;
   out.min_self_distance = min_self_;
   lap(out.timing.distances);
-  if (std::min({min_tool_, min_traj_, min_link_, min_self_}) < config_.d_th) out.faults.set(Fault::kClearance);
+  if (std::min({min_tool_, min_traj_, min_link_}) < config_.d_th || min_self_ < config_.self_threshold) {
+    out.faults.set(Fault::kClearance);
+  }
 
   // 8: the skin, speed and separation monitoring in the spirit of ISO/TS 15066 (docs/controller.md
   // "The skin protects people"). For every cell within its influence, with S_p its protective

@@ -1,15 +1,16 @@
-# Use case A0 judged over the whole arm (issue 18; session 9): the shipped gripper scenes
-# were built for the tool. Their table top (z 0.15 m) lies below the UR10e's shoulder
-# (z 0.18 m), and on the way to the cylinder the upper arm sweeps over the table's corner:
-# its capsule reaches 8.8 cm into the table at t = 6.4 s while the tool keeps 5 cm. Nothing
-# in the controller sees the links yet (issue 18's link hulls). The test pins the
-# measurement: `ramo sim` must report this expectation as unmet, naming the link.
-name: sim_arm_through_table
+# Use case A0 on the wide table it used to stand on (issue 18): its top (z 0.15 m) lies below
+# the UR10e's shoulder (z 0.18 m), and the upper arm's way to the cylinder runs through the
+# table's corner. Before the link hull (session 9) the upper arm's capsule went 8.8 cm into the
+# table at t = 6.4 s while the tool kept 5 cm; nothing in the controller saw the links. With
+# the link hull (config/robots/ur10e.spheres.yaml) the arm goes round the corner: the goal at
+# 13.3 s, the whole arm >= 3.8 cm from the table (ground truth over the capsules). The shipped
+# A0 scene now stands the cylinder on a 0.3 m stand instead.
+name: sim_arm_round_table
 description: Gripper grasps a standing cylinder from the side; no obstacle.
 task: ../../config/tasks/gripper_cylinder.yaml
 bus: ../../config/buses/ur10e_3bus.yaml
 deployment: gripper
-duration: 12.0
+duration: 16.0
 initial:
   tool_position: [0.324, -0.232, 0.438]   # m: where the demonstrations start
   quaternion: {w: 0.5, x: 0.5, y: 0.5, z: 0.5}
@@ -25,5 +26,5 @@ sensors:
 expected:
   outcome: goal_reached
   min_clearance: 0.02
-  max_time: 11.0
+  max_time: 15.0
   min_arm_clearance: 0.0                # the arm's link capsules (config/robots/ur10e.capsules.yaml) never in contact
