@@ -28,6 +28,7 @@ hand:                                     # a person reaches towards the forearm
     - {t: 5.6, position: [0.178, 0.125, 0.655]}
     - {t: 6.4, position: [0.21, 0.40, 0.62]}
   visible: [4.0, 6.4]
+  in_cloud: true                          # the depth camera sees the hand as well as the skin does
 sensors:
   cloud: {rate: 30, points_per_m2: 4000, noise: 0.001, seed: 21}
   object_pose: {rate: 30, position_noise: 0.0001, seed: 22}

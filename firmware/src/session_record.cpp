@@ -455,6 +455,7 @@ void snapshotSessionConfig(const std::string& dir, SessionManifest& m) {
   };
   reference("robot", "urdf", "session-robot.urdf");
   reference("model", "file", "session-model.yaml");
+  reference("hulls", "links", "session-spheres.yaml");  // a link hull in a file of its own
   YAML::Emitter out;
   out << task;
   const std::string task_copy = (d / "session-task.yaml").string();

@@ -213,7 +213,8 @@ TEST_F(SessionFiles, ASnapshotMakesTheSessionRelocatable) {
   firmware::SessionManifest m = firmware::loadSessionManifest(dir_);
   firmware::snapshotSessionConfig(dir_, m);
   firmware::writeSessionManifest(dir_, m);
-  for (const char* f : {"session-task.yaml", "session-bus.yaml", "session-robot.urdf", "session-model.yaml"}) {
+  for (const char* f : {"session-task.yaml", "session-bus.yaml", "session-robot.urdf", "session-model.yaml",
+                        "session-spheres.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(path(f))) << f;
   }
   // Moved two levels deeper: every file the manifest names is inside the folder.
