@@ -1,15 +1,18 @@
 // The link-hull spheres (config/robots/<robot>.spheres.yaml) cover the ground-truth link
 // capsules (<robot>.capsules.yaml): in each link's own frame, every sampled point of every
 // capsule's surface lies inside the union of that link's spheres, and only the chain's last
-// link (left to the task's tool hull) may have capsules without spheres. Both files are read
-// here with yaml-cpp, independently of their loaders.
+// link (left to the task's tool hull) may have capsules without spheres, besides the capsules
+// a sphere file leaves out by name (with its reason). Both files are read here with yaml-cpp,
+// independently of their loaders.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -79,7 +82,10 @@ double worstOutside(const Capsule& c, const std::vector<Sphere>& s) {
   return worst;
 }
 
-void expectCovered(const std::string& robot, const std::string& last_link) {
+/// A capsule the sphere file leaves uncovered on purpose: (link, index among its capsules).
+using LeftOut = std::vector<std::pair<std::string, std::size_t>>;
+
+void expectCovered(const std::string& robot, const std::string& last_link, const LeftOut& left_out = {}) {
   const auto cap = capsules(test::sourcePath("config/robots/" + robot + ".capsules.yaml"));
   const auto sph = spheres(test::sourcePath("config/robots/" + robot + ".spheres.yaml"));
   ASSERT_FALSE(cap.empty());
@@ -92,7 +98,12 @@ void expectCovered(const std::string& robot, const std::string& last_link) {
       continue;
     }
     for (std::size_t i = 0; i < cs.size(); ++i) {
-      EXPECT_LE(worstOutside(cs[i], it->second), 0.0) << robot << ": capsule " << i << " of " << link;
+      const double out = worstOutside(cs[i], it->second);
+      if (std::find(left_out.begin(), left_out.end(), std::make_pair(link, i)) != left_out.end()) {
+        EXPECT_GT(out, 0.0) << robot << ": capsule " << i << " of " << link << " is covered: take it off the list";
+        continue;
+      }
+      EXPECT_LE(out, 0.0) << robot << ": capsule " << i << " of " << link;
     }
   }
 }
@@ -109,7 +120,8 @@ TEST(LinkSpheres, UrSpheresCoverEveryCapsuleOfTheirLink) {
   if (!std::filesystem::exists(test::sourcePath("config/robots/ur10e.spheres.yaml"))) {
     GTEST_SKIP() << "no config/robots/ur10e.spheres.yaml in this tree";
   }
-  expectCovered("ur10e", "wrist_3_link");
+  // ur10e.spheres.yaml leaves the J1 column out ("it stands on the mount and turns in place").
+  expectCovered("ur10e", "wrist_3_link", {{"shoulder_link", 0}});
 }
 
 TEST(LinkSpheres, TheCheckFindsAnUncoveredCapsule) {  // the check itself can fail
