@@ -48,6 +48,7 @@ model:
 deformation:                       # H = 5 bumps of eq. (3), evenly spaced, neighbours meet at centres
   overlap: 1.0
 hulls:
+  links: ../robots/panda.spheres.yaml   # the arm's links (issue 18): fit in that file
   tool:                            # on the task frame; z_tf points towards the object
     - {centre: [0.0, 0.0, -0.03], radius: 0.035}
     - {centre: [0.0, 0.0, -0.09], radius: 0.045}

@@ -36,6 +36,7 @@ model:
     position: [0.547, 0.098, 0.081]
     rpy: [0.0, 0.0, 0.0]
 hulls:
+  links: ../robots/panda.spheres.yaml   # the arm's links (issue 18): fit in that file
   tool:                            # cup and shaft, up the tool from the lip
     - {centre: [0.0, 0.0, -0.02], radius: 0.025}
     - {centre: [0.0, 0.0, -0.06], radius: 0.03}

@@ -23,12 +23,10 @@ if(RAMO_BUILD_TOOLS)
     # The Panda's B (Suction7Dims) and A (Gripper7Dims, docs/panda.md), where ramo::core
     # compiles those deployments: 20 runs each, outcome counts only (no contact of the tool
     # and, through `expected`, of the arm), the thresholds relaxed as above.
-    # A on the Panda does not meet its file's 0.95 yet (150 of 200, arm contacts: docs/panda.md);
-    # its smoke run guards today's level (17 of these 20 runs; 0.7 allows three more misses).
     if(RAMO_CONTROLLER_GRIPPER7)
       add_test(NAME campaign_A_panda_crossing
                COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/A_panda_crossing.yaml --runs 20 --jobs 2
-                       --quiet --threshold expected_met=0.7 --threshold contact_free=0.95
+                       --quiet --threshold expected_met=0.85 --threshold contact_free=0.95
                        --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/A_panda_crossing)
       set_tests_properties(campaign_A_panda_crossing PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endif()
