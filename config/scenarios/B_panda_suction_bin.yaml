@@ -2,9 +2,9 @@
 # a cluttered bin seen as a point cloud, 0.50 m in front of the base (the Panda reaches
 # 0.855 m). The scene of B_suction_bin.yaml moved with the object (-0.047, -0.098), the bin
 # 0.22 m tall instead of 0.30: with the 0.12 m cup the Panda's wrist (the J6 housing, 0.23 m
-# above the lip) reaches below a 0.30 m rim, and in 24 of the campaign's 200 runs it touched the
-# wall the object was shifted towards (docs/panda.md, "Measured"); no hand (the skin's own
-# scenarios are the UR10e's). Deployment Suction7Dims. docs/scenario-format.md
+# above the lip) reaches below a 0.30 m rim: in 24 of the campaign's 200 runs it touched the
+# wall the object was shifted towards, and with the link hull 62 runs held short of the goal
+# instead (docs/panda.md, "Measured"); no hand (the skin's own scenarios are the UR10e's). Deployment Suction7Dims. docs/scenario-format.md
 name: B_panda_suction_bin
 description: Panda (7 joints) suction-picks a sphere from a cluttered bin (point cloud).
 task: ../tasks/suction_panda.yaml
