@@ -30,6 +30,8 @@ const char* toString(HoldReason r) {
     case HoldReason::kPerceptionStale: return "perception stale";
     case HoldReason::kCloudStale: return "point cloud stale";
     case HoldReason::kBlockedTool: return "blocked: obstacle at the tool";
+    case HoldReason::kBlockedLink: return "blocked: obstacle at an arm link";
+    case HoldReason::kBlockedSelf: return "blocked: the arm against itself (self-collision)";
     case HoldReason::kBlockedPath: return "blocked: obstacle on the path ahead";
     case HoldReason::kBlockedSkin: return "blocked: person near the skin";
     case HoldReason::kBlockedJointLimit: return "blocked: joint at its limit";
@@ -63,6 +65,8 @@ HoldReason Application<D>::blockedReason() const {
   const auto& cfg = task_->config;
   const double near = cfg.d_th + 0.01;
   if (out_.min_tool_distance < near) return HoldReason::kBlockedTool;
+  if (out_.min_link_distance < near) return HoldReason::kBlockedLink;
+  if (out_.min_self_distance < cfg.self_threshold + 0.01) return HoldReason::kBlockedSelf;
   if (out_.min_skin_distance < 0.15) return HoldReason::kBlockedSkin;
   if (out_.faults.has(Fault::kJointLimit)) return HoldReason::kBlockedJointLimit;
   if (out_.min_traj_distance < near) return HoldReason::kBlockedPath;

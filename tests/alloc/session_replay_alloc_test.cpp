@@ -34,6 +34,7 @@ std::string recordScenarioB() {
   fs::remove_all(dir);
   sim::Scenario sc = sim::loadScenario(std::string(RAMO_SOURCE_DIR) + "/config/scenarios/B_suction_bin.yaml");
   sc.cloud.rate_hz = 5.0;
+  sc.duration_s = 16.0;  // at 5 Hz the link hull's last centimetres over the bin's rim take longer
   sim::SimOptions o;
   o.out_dir = dir.string();
   o.record = true;

@@ -5,7 +5,10 @@
 # 0.02), the stall monitor holds it, the supervisor names the cause, and blocked_timeout turns
 # it into a safe stop (tests/unit/sim.cmake). Until session 10 this file moved the cylinder
 # only 5.8 cm (C_object_moves run 88); the selective damping and the demand off the lost
-# direction (docs/controller.md) now reach that goal, so it no longer showed a block.
+# direction (docs/controller.md) now reach that goal, so it no longer showed a block. Since
+# the link hull (session 11) the fold towards the base axis brings the wrist's spheres onto
+# the forearm's first: the self-collision rows hold the arm 4.8 mm apart (their threshold
+# 5 mm) before the singularity, and the supervisor names that.
 name: sim_blocked_singularity
 task: ../../config/tasks/gripper_cylinder.yaml
 bus: ../../config/buses/ur10e_3bus.yaml
@@ -30,5 +33,5 @@ sensors:
 expected:
   outcome: safe_stop
   faults: [approach blocked]
-  hold_reason: "blocked: arm at a singularity"
+  hold_reason: "blocked: the arm against itself (self-collision)"
   min_clearance: 0.02

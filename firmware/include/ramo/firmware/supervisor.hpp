@@ -25,6 +25,8 @@ enum class HoldReason : std::uint8_t {
   kPerceptionStale,  ///< no fresh object pose: the controller's hold (standing still)
   kCloudStale,       ///< no fresh point cloud (or none yet): the same hold
   kBlockedTool,      ///< no progress, an obstacle at the tool hull's threshold
+  kBlockedLink,      ///< no progress, an obstacle at a link hull sphere's threshold (issue 18)
+  kBlockedSelf,      ///< no progress, two of the arm's spheres at the self-collision threshold
   kBlockedPath,      ///< no progress, an obstacle on the path ahead (trajectory hull)
   kBlockedSkin,      ///< no progress, a person near a skin cell
   kBlockedJointLimit,///< no progress, a joint at its limit
