@@ -629,6 +629,29 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     }
   }
 
+  // 7's candidates first (their rows enter below, in the paper's order): the preferred values
+  // yield to the link hull's and the self-collision's distances.
+  std::int64_t build_before = 0;
+  lap(build_before);
+  candidate_count_ = 0;
+  min_tool_ = min_traj_ = min_link_ = min_self_ = std::numeric_limits<double>::infinity();
+  closest_link_body_ = -1;
+  placeArmSpheres();
+  collectToolHull(in);
+  collectLinkHull(in);
+  collectSelfPairs();
+  collectTrajectoryHull(in);
+  lap(out.timing.distances);
+  // Preferred values yield to the arm (issue 18, docs/controller.md "The preferred values yield
+  // to the arm"): they are the demonstrations' way in (use case B: from the top), the weakest
+  // wish of the task (w2 = 0.1). When a link comes within reach of something in the cell, the
+  // way out is often the manifold's other poses (B: tilting the approach moves the forearm
+  // off the bin's rim); a preference pulling back to the top held 18 of 40 shifted-bin runs
+  // of B at s = 0.99 (blocked). Its weight fades from w2 at d_th + influence to 0 at d_th.
+  // Not the self-collision pairs: the UR's wrist spheres sit 1-2 cm apart all the time, and a
+  // preference that never acts let D's goal slide round the cylinder and come back too late.
+  const double w_preferred = g.w2 * std::clamp((min_link_ - config_.d_th) / config_.influence, 0.0, 1.0);
+
   // 1 and 2: manifold bounds (hard) and preferred values (soft).
   for (int r = 0; r < manifold_rows_.count; ++r) {
     const auto& mr = manifold_rows_.rows[static_cast<std::size_t>(r)];
@@ -647,8 +670,10 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       case manifold::ManifoldRowKind::kPreferred:
         row.setZero();
         row.template segment<kAm>(kJ + kIdxAm) = mr.gradient;
-        status(b.addSoftEquality(row, -g.k2 * mr.value, g.w2), out);
-        logRow(RowFamily::kPreferred, mr.value, g.k2, row);
+        if (w_preferred > 0.0) {
+          status(b.addSoftEquality(row, -g.k2 * mr.value, w_preferred), out);
+          logRow(RowFamily::kPreferred, mr.value, g.k2, row);
+        }
         break;
     }
   }
@@ -746,17 +771,9 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   }
   addDamping(r, v_min, out);
 
-  std::int64_t build_before = 0;
-  lap(build_before);
+  std::int64_t build_mid = 0, distance_rows_time = 0;
+  lap(build_mid);
   // 7: hull distances >= d_th; the kMaxDistanceRows nearest become soft inequalities.
-  candidate_count_ = 0;
-  min_tool_ = min_traj_ = min_link_ = min_self_ = std::numeric_limits<double>::infinity();
-  closest_link_body_ = -1;
-  placeArmSpheres();
-  collectToolHull(in);
-  collectLinkHull(in);
-  collectSelfPairs();
-  collectTrajectoryHull(in);
   out.distance_candidates = candidate_count_;
   for (int i = 0; i < candidate_count_; ++i) order_[static_cast<std::size_t>(i)] = i;
   const int keep = std::min(candidate_count_, D::kMaxDistanceRows);
@@ -818,7 +835,8 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.min_link_distance = min_link_;
   out.closest_link_body = closest_link_body_;
   out.min_self_distance = min_self_;
-  lap(out.timing.distances);
+  lap(distance_rows_time);
+  out.timing.distances += distance_rows_time;
   if (std::min({min_tool_, min_traj_, min_link_}) < config_.d_th || min_self_ < config_.self_threshold) {
     out.faults.set(Fault::kClearance);
   }
@@ -877,7 +895,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.qp_variables = problem_.n;
   out.qp_rows = problem_.m;
   lap(out.timing.qp_build);
-  out.timing.qp_build += build_before;
+  out.timing.qp_build += build_before + build_mid;
   if (build_error_ != qp::BuildStatus::kOk) {
     // A row or bound did not enter the QP (non-finite, or over the compiled capacity): the
     // problem solved would not be the task's, so the command is the safe stop.
