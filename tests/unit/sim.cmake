@@ -6,19 +6,19 @@ if(RAMO_BUILD_TOOLS)
   add_test(NAME cli_sim_A0 COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_gripper_cylinder.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0 --quiet)
   set_tests_properties(cli_sim_A0 PROPERTIES LABELS "unit;sim")
-  if(RAMO_CONTROLLER_SUCTION7)  # the Panda (Suction7Dims, docs/panda.md): where ramo::core compiles it
-    add_test(NAME cli_sim_B_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/B_panda_suction_bin.yaml
-             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_B_panda --quiet)
-    set_tests_properties(cli_sim_B_panda PROPERTIES LABELS "unit;sim")
-  endif()
-  if(RAMO_CONTROLLER_GRIPPER7)  # the Panda's use case A (Gripper7Dims)
-    add_test(NAME cli_sim_A0_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A0_panda_gripper_cylinder.yaml
-             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A0_panda --quiet)
-    set_tests_properties(cli_sim_A0_panda PROPERTIES LABELS "unit;sim")
-    add_test(NAME cli_sim_A_panda COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/A_panda_gripper_cylinder_obstacle.yaml
-             --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_A_panda --quiet)
-    set_tests_properties(cli_sim_A_panda PROPERTIES LABELS "unit;sim")
-  endif()
+  # The Panda's scenarios (docs/panda.md), each where ramo::core compiles its deployment:
+  # test name, scenario, the CMake option of Suction7Dims / Gripper7Dims.
+  foreach(_p "B_panda;B_panda_suction_bin;RAMO_CONTROLLER_SUCTION7" "A0_panda;A0_panda_gripper_cylinder;RAMO_CONTROLLER_GRIPPER7"
+             "A_panda;A_panda_gripper_cylinder_obstacle;RAMO_CONTROLLER_GRIPPER7")
+    list(GET _p 0 _name)
+    list(GET _p 1 _scenario)
+    list(GET _p 2 _option)
+    if(${_option})
+      add_test(NAME cli_sim_${_name} COMMAND ramo sim ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml
+               --out ${CMAKE_CURRENT_BINARY_DIR}/sim_out/cli_${_name} --quiet)
+      set_tests_properties(cli_sim_${_name} PROPERTIES LABELS "unit;sim")
+    endif()
+  endforeach()
   add_test(NAME cli_sim_bad_file COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:ramo>
            "-DARGS=sim;${PROJECT_SOURCE_DIR}/config/tasks/suction_sphere.yaml;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/sim_out/bad"
            -DEXPECT_RC=2 -P ${PROJECT_SOURCE_DIR}/tests/support/expect_exit_code.cmake)
