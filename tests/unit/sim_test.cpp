@@ -79,7 +79,16 @@ TEST_P(ShippedScenario, MeetsItsExpectedOutcome) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
                          ::testing::Values("A0_gripper_cylinder", "A_gripper_cylinder_obstacle", "B_suction_bin",
-                                           "C_object_moved", "D_goal_blocked", "E_drive_fault"));
+                                           "C_object_moved", "D_goal_blocked", "E_drive_fault", "B_bin_wall"));
+
+TEST(Sim, TheLinkHullKeepsTheForearmOffTheBinWall) {
+  // B_bin_wall: without the link hull the forearm's capsule went 1.9 cm into the -y wall's rim.
+  // With it, the whole arm is judged, and it keeps off (the approach tilts).
+  const SimResult& r = run("B_bin_wall");
+  EXPECT_TRUE(r.arm_modelled);
+  EXPECT_GT(r.min_arm_clearance_m, 0.01) << r.min_arm_clearance_link;
+  EXPECT_LE(r.min_clearance_m, r.min_arm_clearance_m) << "contact is judged over the arm";
+}
 
 TEST(Sim, ObstacleAndGoalBlockedChangeTheRun) {
   // The obstacle of A and the blocker of D must matter: they slow the approach against A0.
