@@ -10,7 +10,7 @@
 # cover it: a point of the capsule lies within r of its axis and within h/2 along the axis of
 # a sphere centre. h is chosen so that R - r <= 12 mm (20 mm on the shoulder, whose spheres only
 # turn about the base axis), and where two capsules of a link meet, one sphere (the larger R)
-# sits at the shared end. 33 spheres. tests/unit/link_hull_test.cpp checks the cover.
+# sits at the shared end. 33 spheres. tests/unit/collision/link_spheres_test.cpp checks the cover.
 # The J1 column of the shoulder is left out: it stands on the mount and turns in place.
 #
 # Self-collision: every pair of spheres on bodies two or more joints apart is checked (270

@@ -477,5 +477,8 @@ class Controller {
 extern template class Controller<GripperDims>;
 extern template class Controller<SuctionDims>;
 extern template class Controller<Suction7Dims>;
+#if RAMO_HAS_GRIPPER7
+extern template class Controller<Gripper7Dims>;  // the Panda gripper (docs/panda.md), where built
+#endif
 
 }  // namespace ramo
