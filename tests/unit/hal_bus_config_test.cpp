@@ -8,11 +8,12 @@
 
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/urdf_loader.hpp"
+#include "../support/robots.hpp"
 
 namespace ramo::config {
 namespace {
 
-const std::string kShipped = std::string(RAMO_SOURCE_DIR) + "/config/buses/ur10e_3bus.yaml";
+const std::string kShipped = test::sourcePath("config/buses/ur10e_3bus.yaml");
 
 std::string writeTemp(const std::string& text) {
   static int n = 0;
@@ -61,7 +62,7 @@ TEST(BusConfig, ShippedConfigurationLoadsAndFitsTheLimit) {
 
 TEST(BusConfig, JointNamesAreThoseOfTheUrdf) {
   const BusConfig c = loadBusConfig(kShipped);
-  const std::string urdf = std::string(RAMO_SOURCE_DIR) + "/config/robots/ur10e.urdf";
+  const std::string urdf = test::sourcePath("config/robots/ur10e.urdf");
   const ChainDescription d = loadUrdfChain(urdf, "base_link", "flange");
   std::vector<std::string> names;
   for (const auto& j : d.joints) names.push_back(j.name);
@@ -72,11 +73,11 @@ TEST(BusConfig, JointNamesAreThoseOfTheUrdf) {
 }
 
 TEST(BusConfig, PandaConfigurationCarriesSevenDrivesOnFourBusesWithinTheLimit) {
-  const std::string file = std::string(RAMO_SOURCE_DIR) + "/config/buses/panda_4bus.yaml";
+  const std::string file = test::sourcePath("config/buses/panda_4bus.yaml");
   const BusConfig c = loadAndCheckBusConfig(file);
   ASSERT_EQ(c.buses.size(), 5u);
   const ChainDescription d =
-      loadUrdfChain(std::string(RAMO_SOURCE_DIR) + "/config/robots/panda.urdf", "panda_link0", "panda_link8");
+      loadUrdfChain(test::sourcePath("config/robots/panda.urdf"), "panda_link0", "panda_link8");
   std::vector<std::string> names;
   for (const auto& j : d.joints) names.push_back(j.name);
   ASSERT_EQ(names.size(), 7u);
