@@ -8,6 +8,7 @@ set(RAMO_FIRMWARE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cycle_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/perception_udp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/rt_setup.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/self_filter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/session_record.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/signals.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/supervisor.cpp)

@@ -4,8 +4,8 @@
 # (h <= 0.1 m), each of radius R = sqrt(r^2 + (h/2)^2) + 0.005 (margin), rounded up to the mm,
 # so the union covers the capsule (a point at distance r from the axis lies within h/2 of a
 # centre along it); spheres of one link that fall on the same centre are merged (the larger R).
-# 25 spheres on panda_link1 .. panda_link6; panda_link7 (the J7 housing and the flange) is the
-# last link, left to the task's tool hull. tests/unit/link_spheres_test.cpp checks the cover.
+# 28 spheres on panda_link1 .. panda_link7 (the J7 housing, which J1..J6 swing: the tool
+# hull starts at the flange below it). tests/unit/collision/link_spheres_test.cpp checks the cover.
 spheres:
   - {link: panda_link1, centre: [0.0, 0.0, -0.193], radius: 0.079}
   - {link: panda_link1, centre: [0.0, 0.0, -0.1265], radius: 0.079}
@@ -32,3 +32,6 @@ spheres:
   - {link: panda_link6, centre: [0.0, 0.0, 0.015], radius: 0.078}
   - {link: panda_link6, centre: [0.0, 0.0, 0.0], radius: 0.076}
   - {link: panda_link6, centre: [0.088, 0.0, 0.0], radius: 0.076}
+  - {link: panda_link7, centre: [0.0, 0.0, -0.05], radius: 0.065}
+  - {link: panda_link7, centre: [0.0, 0.0, 0.015], radius: 0.065}
+  - {link: panda_link7, centre: [0.0, 0.0, 0.08], radius: 0.065}

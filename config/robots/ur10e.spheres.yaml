@@ -56,6 +56,14 @@ spheres:
   - {link: wrist_2_link, centre: [0.0, 0.0, 0.0], radius: 0.053}   # wrist-3 housing
   - {link: wrist_2_link, centre: [0.0, 0.045, 0.0], radius: 0.053}   # wrist-3 housing
   - {link: wrist_2_link, centre: [0.0, 0.09, 0.0], radius: 0.053}   # wrist-3 housing
+# Seen by the camera, removed from the cloud by the self-filter, never avoided: the J1
+# housing (the capsule from z -0.09 to 0 of shoulder_link, r 0.078) sits on the J1 axis, so no
+# joint moves it and a distance row on it could only be infeasible. Two spheres of 8.5 cm at
+# z -0.02 and -0.09 cover its side (sqrt(0.078^2 + 0.035^2) = 0.0855 between them) and its
+# bottom cap; the top cap lies in the J2 housing's spheres.
+filter_only:
+  - {link: shoulder_link, centre: [0.0, 0.0, -0.02], radius: 0.086}
+  - {link: shoulder_link, centre: [0.0, 0.0, -0.09], radius: 0.086}
 self_collision:
   ignore:
     - [wrist_1_link, tool]

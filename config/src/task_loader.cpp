@@ -46,6 +46,64 @@ class TaskParser : public YamlReader {
     return out;
   }
 
+  /// perception.self_filter: `false`, or a map of margins, switches and the object's solid.
+  void selfFilter(const YAML::Node& n, SelfFilterDescription& f) const {
+    f.line = lineOf(n);
+    if (n.IsScalar()) {
+      if (boolean(n, "perception.self_filter")) return;  // true: the defaults
+      f.robot = f.object = false;
+      return;
+    }
+    const std::string w = "perception.self_filter";
+    if (!n.IsMap()) fail(n, w + " must be false or a map {robot, robot_margin, object, object_margin, solid, max_joint_lag}");
+    allowKeys(n, {"robot", "robot_margin", "object", "object_margin", "solid", "max_joint_lag"}, w);
+    constexpr const char* kWhyMargin =
+        "a self-filter margin covers the camera's noise and the arm's travel in a frame: millimetres to 10 cm";
+    if (n["robot"].IsDefined()) f.robot = boolean(n["robot"], w + ".robot");
+    if (n["object"].IsDefined()) f.object = boolean(n["object"], w + ".object");
+    if (n["robot_margin"].IsDefined()) f.robot_margin = within(n["robot_margin"], w + ".robot_margin (m)", 0.0, 0.1, kWhyMargin);
+    if (n["object_margin"].IsDefined()) {
+      f.object_margin = within(n["object_margin"], w + ".object_margin (m)", 0.0, 0.1, kWhyMargin);
+    }
+    if (n["max_joint_lag"].IsDefined()) {
+      f.max_joint_lag = within(n["max_joint_lag"], w + ".max_joint_lag (s)", 0.0, 0.1,
+                               "the newest joint state is at most a few cycles older than a frame");
+    }
+    if (const YAML::Node s = n["solid"]; s.IsDefined()) {
+      const std::string ws = w + ".solid";
+      if (!s.IsMap()) fail(s, ws + " must be a map {type: sphere | box | cylinder | capsule, sizes, position, rpy}");
+      const std::string type = text(required(s, "type", ws), ws + ".type");
+      constexpr const char* kWhySolid = "a target object is millimetres to 2 m";
+      Pose pose;
+      if (s["position"].IsDefined()) {
+        const auto xyz = numbers(s["position"], 3, ws + ".position");
+        allWithin(s["position"], xyz, ws + ".position (m)", -2.0, 2.0, "the solid's centre within 2 m of the object frame");
+        pose.p = Vec3(xyz[0], xyz[1], xyz[2]);
+      }
+      pose.R = orientation(s, ws);
+      if (type == "sphere") {
+        allowKeys(s, {"type", "radius", "position", "rpy", "quaternion"}, ws);
+        f.solid = collision::makeSphereObstacle(within(required(s, "radius", ws), ws + ".radius (m)", 1e-3, 2.0, kWhySolid), pose);
+      } else if (type == "box") {
+        allowKeys(s, {"type", "size", "position", "rpy", "quaternion"}, ws);
+        const YAML::Node sz = required(s, "size", ws);
+        const auto e = numbers(sz, 3, ws + ".size");
+        allWithin(sz, e, ws + ".size (m)", 1e-3, 2.0, kWhySolid);
+        f.solid = collision::makeBoxObstacle(0.5 * Vec3(e[0], e[1], e[2]), pose);
+      } else if (type == "cylinder" || type == "capsule") {
+        allowKeys(s, {"type", "radius", type == "cylinder" ? "height" : "length", "position", "rpy", "quaternion"}, ws);
+        const double r = within(required(s, "radius", ws), ws + ".radius (m)", 1e-3, 2.0, kWhySolid);
+        const std::string lk = type == "cylinder" ? "height" : "length";
+        const double h = within(required(s, lk, ws), ws + "." + lk + " (m)", 1e-3, 2.0, kWhySolid);
+        f.solid = type == "cylinder" ? collision::makeCylinderObstacle(r, h / 2, pose)
+                                     : collision::makeCapsuleObstacle(r, h / 2, pose);
+      } else {
+        fail(s["type"], ws + ".type: '" + type + "' is not one of sphere, box, cylinder, capsule");
+      }
+      f.has_solid = true;
+    }
+  }
+
   /// hulls.links' spheres: a list of {link, centre, radius}.
   void linkSpheres(const YAML::Node& n, const std::string& where, std::vector<LinkSphereDescription>& out) const {
     if (!n.IsSequence() || n.size() == 0) {
@@ -111,7 +169,7 @@ TaskDescription loadTaskDescription(const std::string& path) {
   if (!root.IsMap()) P.fail(root, "a task file must be a map of sections");
   P.allowKeys(root,
               {"object", "tool", "robot", "model", "deformation", "hulls", "distances", "profile", "gains", "cycle",
-               "monitors", "skin"},
+               "monitors", "skin", "perception"},
               "the task file");
   TaskDescription d;
   d.file = path;
@@ -201,8 +259,9 @@ TaskDescription loadTaskDescription(const std::string& path) {
       const YAML::Node sr = loadYamlFile(d.link_hull_file);
       const TaskParser S(d.link_hull_file);
       if (!sr.IsMap()) S.fail(sr, "a sphere file is a map with 'spheres' (and 'self_collision')");
-      S.allowKeys(sr, {"spheres", "self_collision"}, "the sphere file");
+      S.allowKeys(sr, {"spheres", "self_collision", "filter_only"}, "the sphere file");
       S.linkSpheres(S.required(sr, "spheres", "the sphere file"), "spheres", d.link_hull);
+      if (sr["filter_only"].IsDefined()) S.linkSpheres(sr["filter_only"], "filter_only", d.filter_spheres);
       if (sr["self_collision"].IsDefined()) S.selfCollision(sr["self_collision"], "self_collision", d);
       if (hulls["self_collision"].IsDefined()) P.selfCollision(hulls["self_collision"], "hulls.self_collision", d);
     } else {
@@ -337,7 +396,31 @@ TaskDescription loadTaskDescription(const std::string& path) {
       d.skin.push_back(c);
     }
   }
+  // perception
+  if (const YAML::Node n = root["perception"]; n.IsDefined()) {
+    if (!n.IsMap()) P.fail(n, "perception must be a map with 'self_filter'");
+    P.allowKeys(n, {"self_filter"}, "perception");
+    if (const YAML::Node f = n["self_filter"]; f.IsDefined()) P.selfFilter(f, d.self_filter);
+  }
   return d;
+}
+
+bool objectSolid(const TaskDescription& d, collision::ConvexObstacle& solid) {
+  if (d.self_filter.has_solid) {
+    solid = d.self_filter.solid;
+    return true;
+  }
+  if (const auto* sph = d.manifold.surface.get<manifold::Sphere>()) {
+    solid = collision::makeSphereObstacle(sph->radius, Pose());
+    return true;
+  }
+  if (const auto* cyl = d.manifold.surface.get<manifold::CylinderSide>()) {
+    Pose standing;
+    standing.p = Vec3(0.0, 0.0, cyl->height / 2);  // the object frame is at the base of the side
+    solid = collision::makeCylinderObstacle(cyl->radius, cyl->height / 2, standing);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace ramo::config

@@ -80,6 +80,7 @@ Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config:
   lower_ = task_->chain.lower;
   upper_ = task_->chain.upper;
   perception_ = std::make_unique<Perception>(options_.perception_max_age_s, options_.cloudMaxAge());
+  makeSelfFilter();
   // Start-up warm-up: one controller step from a plausible state (the middle of the joint
   // ranges, at rest, the task's object pose, the empty cloud), so that the storage and code
   // of a step are first touched here, at start-up, and not in a cycle: the first step of a
@@ -202,6 +203,13 @@ void Application<D>::cycle(std::int64_t now_ns, std::int64_t lateness_ns) {
   }
   q_prev_ = q_;
   have_prev_q_ = true;
+  // The self-filter's history: only positions every drive has reported (a joint at 0 before
+  // its first TPDO would place the arm's spheres where the arm is not).
+  if (self_filter_ != nullptr) {
+    bool all_valid = true;
+    for (int j = 0; j < kJ; ++j) all_valid = all_valid && drive(j).status().position_valid;
+    if (all_valid) self_filter_->recordJoints(now_ns, q_);
+  }
   in_.t = static_cast<double>(cycle_) * dt_;
   in_.q = q_;
   in_.qd = qd_;
@@ -303,6 +311,37 @@ template class Application<GripperDims>;
 template class Application<Suction7Dims>;
 #endif
 #if RAMO_HAS_GRIPPER7
+template <class D>
+void Application<D>::makeSelfFilter() {
+  const config::SelfFilterDescription& f = task_->description.self_filter;
+  SelfFilterSettings st;
+  st.robot_margin = f.robot_margin;
+  st.object_margin = f.object_margin;
+  st.max_joint_lag_ns = std::llround(f.max_joint_lag * 1e9);
+  st.object = f.object && config::objectSolid(task_->description, st.object_solid);
+  std::vector<SelfFilterSphere> spheres;
+  // The robot's points go only with a link hull: with the tool hull alone the arm's points
+  // would stay and the filter would remove a part of the robot, not the robot.
+  if (f.robot && !task_->config.link_hull.empty()) {
+    for (const collision::LinkSphere& ls : task_->config.link_hull) spheres.push_back({ls.body, ls.centre, ls.radius});
+    for (const config::LinkSphereDescription& s : task_->description.filter_spheres) {
+      const int link = findLink(task_->chain, s.link);
+      if (link < 0) {
+        throw config::ConfigError(s.file, s.line, "filter_only sphere on '" + s.link + "', which is not a link of the chain");
+      }
+      const LinkDescription& ld = task_->chain.description.links[static_cast<std::size_t>(link)];
+      spheres.push_back({ld.body, ld.offset * s.centre, s.radius});
+    }
+    for (int i = 0; i < task_->config.tool_hull.count; ++i) {
+      const collision::HullSphere& hs = task_->config.tool_hull.spheres[static_cast<std::size_t>(i)];
+      spheres.push_back({-1, hs.centre, hs.radius});
+    }
+  }
+  if (spheres.empty() && !st.object) return;
+  self_filter_ = std::make_unique<SelfFilter<kJ>>(task_->chain, std::move(spheres), st, D::kCloudCapacity);
+  perception_->setFilter(self_filter_.get());
+}
+
 template class Application<Gripper7Dims>;
 #endif
 

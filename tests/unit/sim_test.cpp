@@ -90,6 +90,29 @@ TEST(Sim, TheLinkHullKeepsTheForearmOffTheBinWall) {
   EXPECT_LE(r.min_clearance_m, r.min_arm_clearance_m) << "contact is judged over the arm";
 }
 
+TEST(Sim, TheSelfFilterRemovesTheRobotAndTheObjectAndKeepsTheRest) {
+  // Issue 18: the camera sees the arm (its capsules), the tool and the object; the firmware's
+  // self-filter must remove >= 99 % of the robot's points and <= 1 % of the rest, measured
+  // against where the simulator sampled each point. Before the filter's J1-housing spheres
+  // (filter_only in ur10e.spheres.yaml) 2.9 % of the arm's points stayed, all on that column,
+  // and B, C and B_bin_wall were held "blocked: obstacle at an arm link" by the arm's own points.
+  for (const char* name : {"B_suction_bin", "A_gripper_cylinder_obstacle", "C_object_moved"}) {
+    const SimResult& r = run(name);
+    const auto& f = r.self_filter;
+    ASSERT_TRUE(f.active) << name;
+    EXPECT_GT(f.frames, 100u) << name;
+    EXPECT_EQ(f.frames_dropped, 0u) << name;
+    EXPECT_LE(f.frames_unfiltered, 1u) << name << ": only a frame before the first joint state";
+    ASSERT_GT(f.robot_points, 10000u) << name;
+    ASSERT_GT(f.object_points, 1000u) << name;
+    ASSERT_GT(f.other_points, 10000u) << name;
+    EXPECT_GE(static_cast<double>(f.robot_removed), 0.99 * static_cast<double>(f.robot_points)) << name;
+    EXPECT_GE(static_cast<double>(f.object_removed), 0.99 * static_cast<double>(f.object_points)) << name;
+    EXPECT_LE(static_cast<double>(f.other_removed), 0.01 * static_cast<double>(f.other_points)) << name;
+    EXPECT_NE(slurp(r.out_dir + "/metrics.json").find("\"robot_removed_pct\""), std::string::npos);
+  }
+}
+
 TEST(Sim, ObstacleAndGoalBlockedChangeTheRun) {
   // The obstacle of A and the blocker of D must matter: they slow the approach against A0.
   const SimResult& a0 = run("A0_gripper_cylinder");

@@ -7,6 +7,7 @@ const char* toString(CloudBuildStatus s) {
   switch (s) {
     case CloudBuildStatus::kOk: return "ok";
     case CloudBuildStatus::kOverCapacity: return "more points than the index capacity";
+    case CloudBuildStatus::kDropped: return "dropped by the self-filter (no joint state or object pose at its stamp)";
   }
   return "unknown";
 }

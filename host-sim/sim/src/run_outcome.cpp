@@ -120,8 +120,26 @@ Json metricsJson(const SimResult& res, std::uint64_t overruns) {
       {"min_skin_distance_controller_m", numOrNull(res.min_skin_controller_m)},
       {"cloud_frames", res.cloud_frames},
       {"cloud_points", res.cloud_points},
+      {"self_filter", selfFilterJson(res.self_filter)},
       {"overruns", overruns},
   };
+}
+
+Json selfFilterJson(const SimResult::SelfFilterTruth& f) {
+  if (!f.active) return nullptr;
+  const auto pct = [](std::uint64_t part, std::uint64_t whole) { return whole > 0 ? Json(100.0 * static_cast<double>(part) / static_cast<double>(whole)) : Json(nullptr); };
+  return {{"frames", f.frames},
+          {"frames_unfiltered", f.frames_unfiltered},
+          {"frames_dropped", f.frames_dropped},
+          {"robot_points", f.robot_points},
+          {"robot_removed", f.robot_removed},
+          {"robot_removed_pct", pct(f.robot_removed, f.robot_points)},
+          {"object_points", f.object_points},
+          {"object_removed", f.object_removed},
+          {"object_removed_pct", pct(f.object_removed, f.object_points)},
+          {"other_points", f.other_points},
+          {"other_removed", f.other_removed},
+          {"other_removed_pct", pct(f.other_removed, f.other_points)}};
 }
 
 Json expectedJson(const Expected& ex) {

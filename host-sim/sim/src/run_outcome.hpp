@@ -32,6 +32,8 @@ void checkExpectations(const Expected& ex, bool safe_stopped, const std::string&
 /// metrics.json (docs/report-data.md "metrics"); `overruns` from the cycle statistics.
 [[nodiscard]] Json metricsJson(const SimResult& res, std::uint64_t overruns);
 /// The scenario's expectations as report_data.json carries them.
+/// metrics.json's self_filter: the filter against ground truth (null without a filter).
+[[nodiscard]] Json selfFilterJson(const SimResult::SelfFilterTruth& f);
 [[nodiscard]] Json expectedJson(const Expected& ex);
 /// report_data.json's "scene" without "manifold": the object at `object_world`, the
 /// scenario's solids and the first cloud (at most ~20000 points, 10 um grid).

@@ -352,7 +352,8 @@ class Loader {
   void sensors(const YAML::Node& n, Scenario& s) const {
     r_.allowKeys(n, {"cloud", "object_pose", "skin"}, "sensors");
     if (const YAML::Node c = n["cloud"]) {
-      r_.allowKeys(c, {"rate", "points_per_m2", "noise", "seed", "include_object", "max_points", "latency"}, "sensors.cloud");
+      r_.allowKeys(c, {"rate", "points_per_m2", "noise", "seed", "include_object", "include_robot", "max_points", "latency"},
+                   "sensors.cloud");
       if (c["rate"]) s.cloud.rate_hz = r_.positive(c["rate"], "sensors.cloud.rate");
       if (c["points_per_m2"]) s.cloud.points_per_m2 = r_.nonNegative(c["points_per_m2"], "sensors.cloud.points_per_m2");
       if (c["noise"]) s.cloud.noise_m = r_.within(c["noise"], "sensors.cloud.noise (m)", 0.0, 0.1, "depth sensors are accurate to centimetres");
@@ -361,6 +362,7 @@ class Loader {
       }
       if (c["seed"]) s.cloud.seed = seedOf(r_, c["seed"], "sensors.cloud.seed");
       if (c["include_object"]) s.cloud.include_object = r_.boolean(c["include_object"], "sensors.cloud.include_object");
+      if (c["include_robot"]) s.cloud.include_robot = r_.boolean(c["include_robot"], "sensors.cloud.include_robot");
       if (c["max_points"]) {
         s.cloud.max_points = r_.integer(c["max_points"], "sensors.cloud.max_points");
         if (s.cloud.max_points < 0 || s.cloud.max_points > 131072) {

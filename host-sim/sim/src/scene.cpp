@@ -117,7 +117,54 @@ double sampledArea(const Shape& s) {
   return 0.0;
 }
 
-void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out) {
+double capsuleArea(double length, double r) { return 2.0 * kPiD * r * length + 4.0 * kPiD * r * r; }
+
+void sampleCapsule(const Vec3& a, const Vec3& b, double r, double density, double sigma, SensorRng& rng,
+                   std::vector<Vec3>& out) {
+  const Vec3 ab = b - a;
+  const double len = ab.norm();
+  const Vec3 z = len > 1e-12 ? Vec3(ab / len) : Vec3::UnitZ();
+  const Vec3 x = z.unitOrthogonal(), y = z.cross(x);
+  const double x_area = capsuleArea(len, r) * density;
+  int n = static_cast<int>(x_area);
+  if (rng.uniform() < x_area - n) ++n;  // stochastic rounding
+  const double side = 2.0 * kPiD * r * len, total = capsuleArea(len, r);
+  for (int i = 0; i < n; ++i) {
+    Vec3 normal, at;
+    if (rng.uniform() * total < side) {  // the side
+      const double ang = kPiD * rng.symmetric();
+      const double t = rng.uniform();
+      normal = std::cos(ang) * x + std::sin(ang) * y;
+      at = a + t * ab;
+    } else {  // a cap: uniform on the sphere, the half beyond its end
+      const double w = rng.symmetric(), ang = kPiD * rng.symmetric(), rho = std::sqrt(std::max(0.0, 1.0 - w * w));
+      normal = rho * std::cos(ang) * x + rho * std::sin(ang) * y + w * z;
+      at = w >= 0.0 ? b : a;
+    }
+    if (normal.z() < -0.7) continue;  // faces down: not seen from above
+    Vec3 p = at + r * normal;
+    if (sigma > 0.0) {
+      const double nx = rng.gauss(), ny = rng.gauss(), nz = rng.gauss();  // sequenced: deterministic order
+      p += sigma * Vec3(nx, ny, nz);
+    }
+    out.push_back(p);
+  }
+}
+
+namespace {
+/// Radius of a sphere about the solid's origin that holds it.
+double boundingRadius(const Shape& s) {
+  switch (s.kind) {
+    case ShapeKind::kSphere: return s.size.x();
+    case ShapeKind::kBox: return 0.5 * s.size.norm();
+    case ShapeKind::kCylinder: return std::hypot(s.size.x(), 0.5 * s.size.y());
+  }
+  return 0.0;
+}
+}  // namespace
+
+void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out,
+                   const std::vector<const PlacedSolid*>& hidden_by) {
   const auto u = [](SensorRng& r) { return r.symmetric(); };
   const auto g = [](SensorRng& r) { return r.gauss(); };
   auto count = [&](double area) {
@@ -126,8 +173,13 @@ void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng
     if (u(rng) * 0.5 + 0.5 < x - n) ++n;  // stochastic rounding
     return n;
   };
+  std::vector<double> hidden_r;
+  for (const PlacedSolid* h : hidden_by) hidden_r.push_back(boundingRadius(h->shape) + 1e-6);
   auto emit = [&](const Vec3& local) {
     Vec3 w = s.pose * local;
+    for (std::size_t i = 0; i < hidden_by.size(); ++i) {
+      if ((w - hidden_by[i]->pose.p).norm() <= hidden_r[i] && signedDistance(*hidden_by[i], w) < 1e-6) return;
+    }
     if (sigma > 0.0) {
       const double nx = g(rng), ny = g(rng), nz = g(rng);  // sequenced: deterministic order
       w += sigma * Vec3(nx, ny, nz);

@@ -223,33 +223,126 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   const std::int64_t object_every = periodCycles(sc.object_sensor.rate_hz);
   const std::int64_t skin_every = periodCycles(sc.skin.rate_hz);
   const std::int64_t cloud_latency = std::llround(sc.cloud.latency_s / dt);
-  std::vector<Vec3> cloud, cloud_pending, first_cloud;
+  // A frame and where its points came from: [0, n_other) the scene, then n_object of the
+  // object, then the robot's (ground truth for the self-filter's counts).
+  struct CloudFrame {
+    std::vector<Vec3> pts;
+    std::size_t n_other = 0, n_object = 0;
+  };
+  CloudFrame cloud, cloud_pending;
+  std::vector<Vec3> first_cloud;
   std::int64_t cloud_pending_stamp = 0;  // acquisition time of cloud_pending, ns
   std::int64_t pending_due = -1;
   SceneNow now;
   hal::SkinEncoder skin_encoder;
 
+  // The robot as the camera sees it: the arm's capsules and the tool hull's spheres, at the
+  // joint positions of the frame's acquisition (sampled then, on the cycle thread, from a
+  // generator of its own so the scene's points do not change with the arm's).
+  const bool robot_in_cloud = sc.cloud.include_robot && !arm.file.empty();
+  double robot_area = 0.0;
+  if (robot_in_cloud) {
+    for (const ArmCapsule& c : arm.capsules) robot_area += capsuleArea((c.b - c.a).norm(), c.radius);
+    for (int i = 0; i < cfg.tool_hull.count; ++i) {
+      robot_area += sampledArea({ShapeKind::kSphere, Vec3(cfg.tool_hull.spheres[static_cast<std::size_t>(i)].radius, 0, 0)});
+    }
+  }
+  SensorRng robot_rng(sc.cloud.seed ^ 0x526F626F74ull);  // "Robot"
+  ChainData<kJ> robot_kin;
+  double cloud_density = sc.cloud.points_per_m2;  // of the last frame sampled (the robot's too)
+
   // The camera's frames depend only on the scripted scene and the cloud's own generator,
   // so the next frame is sampled ahead on a worker thread (deterministic: one frame at a
   // time, in order); the k-d tree is built when the frame is handed over.
-  const auto sampleCloud = [&world, &sc, &cloud_rng](double t, std::vector<Vec3>& pts) {
-    pts.clear();
+  const auto sampleCloud = [&world, &sc, &cloud_rng, robot_area](double t, CloudFrame& f, double& density) {
+    f.pts.clear();
     SceneNow scene_now;
     world.at(t, scene_now);
     std::vector<PlacedSolid> seen;
     for (const PlacedSolid& p : scene_now.solids) {
       if (p.in_cloud) seen.push_back(p);
     }
-    if (sc.cloud.include_object) seen.push_back(world.objectSolid(t));
-    double area = 0.0;
+    const PlacedSolid object = world.objectSolid(t);
+    double area = robot_area;
     for (const PlacedSolid& p : seen) area += sampledArea(p.shape);
-    double density = sc.cloud.points_per_m2;
+    if (sc.cloud.include_object) area += sampledArea(object.shape);
+    density = sc.cloud.points_per_m2;
     if (area * density > sc.cloud.max_points) density = sc.cloud.max_points / area * 0.98;
-    for (const PlacedSolid& p : seen) sampleSurface(p, density, sc.cloud.noise_m, cloud_rng, pts);
-    if (static_cast<int>(pts.size()) > sc.cloud.max_points) pts.resize(static_cast<std::size_t>(sc.cloud.max_points));
-    // float32 coordinates, as the perception feed (UDP) and the session recording carry them.
-    firmware::roundToFloat(pts.data(), pts.size());
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      std::vector<const PlacedSolid*> others;  // what hides a part of seen[i]'s surface by touching it
+      for (std::size_t j = 0; j < seen.size(); ++j) {
+        if (j != i) others.push_back(&seen[j]);
+      }
+      others.push_back(&object);
+      sampleSurface(seen[i], density, sc.cloud.noise_m, cloud_rng, f.pts, others);
+    }
+    f.n_other = f.pts.size();
+    if (sc.cloud.include_object) {
+      std::vector<const PlacedSolid*> others;
+      for (const PlacedSolid& p : seen) others.push_back(&p);
+      sampleSurface(object, density, sc.cloud.noise_m, cloud_rng, f.pts, others);
+    }
+    f.n_object = f.pts.size() - f.n_other;
   };
+  const auto addRobot = [&](const VecJ& q, CloudFrame& f) {
+    if (robot_in_cloud) {
+      forwardKinematics(chain, robot_kin, q);
+      for (const ArmCapsule& c : arm.capsules) {
+        const Pose& body = robot_kin.body[static_cast<std::size_t>(c.body)];
+        sampleCapsule(body * c.a, body * c.b, c.radius, cloud_density, sc.cloud.noise_m, robot_rng, f.pts);
+      }
+      for (int i = 0; i < cfg.tool_hull.count; ++i) {
+        const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
+        const PlacedSolid ball{{ShapeKind::kSphere, Vec3(sp.radius, 0, 0)}, Pose(robot_kin.tool.R, robot_kin.tool * sp.centre)};
+        sampleSurface(ball, cloud_density, sc.cloud.noise_m, robot_rng, f.pts);
+      }
+    }
+    const std::size_t max_points = static_cast<std::size_t>(sc.cloud.max_points);
+    if (f.pts.size() > max_points) {
+      f.pts.resize(max_points);
+      f.n_other = std::min(f.n_other, max_points);
+      f.n_object = std::min(f.n_object, max_points - f.n_other);
+    }
+    // float32 coordinates, as the perception feed (UDP) and the session recording carry them.
+    firmware::roundToFloat(f.pts.data(), f.pts.size());
+  };
+  // After each hand-over: the filter's labels against where the points came from.
+  // True when the frame went through the filter (or there is none): what the controller saw.
+  const auto countFiltered = [&](const CloudFrame& f, collision::CloudBuildStatus st, SimResult::SelfFilterTruth& tr,
+                                 std::uint64_t& before_joints) {
+    const auto* filter = app.selfFilter();
+    if (filter == nullptr) return true;
+    tr.active = true;
+    if (st == collision::CloudBuildStatus::kDropped) {
+      ++tr.frames_dropped;
+      return false;
+    }
+    const std::uint64_t bj = filter->stats().before_joints.load();
+    if (bj != before_joints) {
+      before_joints = bj;
+      ++tr.frames_unfiltered;
+      return false;
+    }
+    const auto& labels = filter->lastLabels();
+    if (labels.size() != f.pts.size()) return false;
+    ++tr.frames;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const bool removed = labels[i] != firmware::PointLabel::kKept;
+      if (i < f.n_other) {
+        ++tr.other_points;
+        tr.other_removed += removed ? 1u : 0u;
+      } else if (i < f.n_other + f.n_object) {
+        ++tr.object_points;
+        tr.object_removed += removed ? 1u : 0u;
+      } else {
+        ++tr.robot_points;
+        tr.robot_removed += removed ? 1u : 0u;
+      }
+    }
+    return true;
+  };
+  SimResult::SelfFilterTruth filter_truth;
+  std::uint64_t filter_before_joints = 0;
 
   // ---- outputs ------------------------------------------------------------------------
   CsvWriter csv(files ? dir + "signals.csv" : std::string());
@@ -310,10 +403,10 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   std::int64_t camera_stalled_until = -1;  // no cloud is delivered before this cycle
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID), main0 = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
-  std::future<std::vector<Vec3>> next_cloud = std::async(std::launch::deferred, [&sampleCloud] {
-    std::vector<Vec3> pts;
-    sampleCloud(0.0, pts);
-    return pts;
+  std::future<std::pair<CloudFrame, double>> next_cloud = std::async(std::launch::deferred, [&sampleCloud] {
+    std::pair<CloudFrame, double> f;
+    sampleCloud(0.0, f.first, f.second);
+    return f;
   });
   bool nominal_captured = false;
   std::int64_t k = 0;
@@ -368,29 +461,38 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       if (perception_log) perception_log->object(static_cast<std::uint64_t>(k), now_ns, p);
     }
     if (k % cloud_every == 0) {
-      cloud_pending = next_cloud.get();
+      std::tie(cloud_pending, cloud_density) = next_cloud.get();
+      addRobot(q_plant, cloud_pending);
       cloud_pending_stamp = now_ns;  // the frame was sampled at this cycle's time
       const double t_next = static_cast<double>(k + cloud_every) * dt;
       next_cloud = std::async(std::launch::async, [&sampleCloud, t_next] {
-        std::vector<Vec3> pts;
-        sampleCloud(t_next, pts);
-        return pts;
+        std::pair<CloudFrame, double> f;
+        sampleCloud(t_next, f.first, f.second);
+        return f;
       });
       pending_due = k + cloud_latency;
     }
     if (pending_due >= 0 && k >= pending_due && k < camera_stalled_until) pending_due = -1;  // a stalled camera loses it
     if (pending_due >= 0 && k >= pending_due) {
-      cloud.swap(cloud_pending);
+      std::swap(cloud, cloud_pending);
       // Stamped with the acquisition time, not the delivery: the age the firmware checks
       // (perception_max_age) includes the latency.
-      static_cast<void>(app.perception().publishCloud(cloud.data(), static_cast<int>(cloud.size()), cloud_pending_stamp));
+      const collision::CloudBuildStatus st =
+          app.perception().publishCloud(cloud.pts.data(), static_cast<int>(cloud.pts.size()), cloud_pending_stamp);
+      const bool filtered = countFiltered(cloud, st, filter_truth, filter_before_joints);
       if (perception_log) {
-        static_cast<void>(perception_log->cloud(static_cast<std::uint64_t>(k), cloud_pending_stamp, cloud.data(),
-                                                static_cast<int>(cloud.size())));
+        static_cast<void>(perception_log->cloud(static_cast<std::uint64_t>(k), cloud_pending_stamp, cloud.pts.data(),
+                                                static_cast<int>(cloud.pts.size())));
       }
       pending_due = -1;
       ++cloud_frames;
-      if (first_cloud.empty()) first_cloud = cloud;
+      // The report shows the first cloud the controller avoided: the self-filter's kept points.
+      if (first_cloud.empty() && filtered) {
+        const auto* filter = app.selfFilter();
+        for (std::size_t i = 0; i < cloud.pts.size(); ++i) {
+          if (filter == nullptr || filter->lastLabels()[i] == firmware::PointLabel::kKept) first_cloud.push_back(cloud.pts[i]);
+        }
+      }
     }
 
     // One firmware cycle, then the plant (drives) reacts.
@@ -704,7 +806,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   res.min_skin_controller_m = min_skin_ctl;
   res.skin_rows_max = skin_rows_max;
   res.cloud_frames = cloud_frames;
-  res.cloud_points = static_cast<int>(cloud.size());
+  res.cloud_points = static_cast<int>(cloud.pts.size());
+  res.self_filter = filter_truth;
   const Expected& ex = sc.expected;
   checkExpectations(ex, app.state() == firmware::SupervisorState::kStopped && app.faults() != 0u, fault_text, res);
   const Json metrics = metricsJson(res, app.stats().overruns);

@@ -43,10 +43,16 @@ std::map<std::string, std::vector<Capsule>> capsules(const std::string& path) {
   return m;
 }
 
-std::map<std::string, std::vector<Sphere>> spheres(const std::string& path) {
+/// The link hull's spheres; with `filter_only` also the self-filter's extra ones (what the
+/// perception side removes from the cloud: the link hull plus parts no joint moves).
+std::map<std::string, std::vector<Sphere>> spheres(const std::string& path, bool filter_only = false) {
   std::map<std::string, std::vector<Sphere>> m;
-  for (const YAML::Node& n : YAML::LoadFile(path)["spheres"]) {
-    m[n["link"].as<std::string>()].push_back({vec3(n["centre"]), n["radius"].as<double>()});
+  const YAML::Node root = YAML::LoadFile(path);
+  for (const char* key : {"spheres", "filter_only"}) {
+    if (std::string(key) == "filter_only" && (!filter_only || !root[key])) continue;
+    for (const YAML::Node& n : root[key]) {
+      m[n["link"].as<std::string>()].push_back({vec3(n["centre"]), n["radius"].as<double>()});
+    }
   }
   return m;
 }
@@ -85,9 +91,10 @@ double worstOutside(const Capsule& c, const std::vector<Sphere>& s) {
 /// A capsule the sphere file leaves uncovered on purpose: (link, index among its capsules).
 using LeftOut = std::vector<std::pair<std::string, std::size_t>>;
 
-void expectCovered(const std::string& robot, const std::string& last_link, const LeftOut& left_out = {}) {
+void expectCovered(const std::string& robot, const std::string& last_link, const LeftOut& left_out = {},
+                   bool filter_only = false) {
   const auto cap = capsules(test::sourcePath("config/robots/" + robot + ".capsules.yaml"));
-  const auto sph = spheres(test::sourcePath("config/robots/" + robot + ".spheres.yaml"));
+  const auto sph = spheres(test::sourcePath("config/robots/" + robot + ".spheres.yaml"), filter_only);
   ASSERT_FALSE(cap.empty());
   ASSERT_FALSE(sph.empty());
   for (const auto& [link, s] : sph) EXPECT_TRUE(cap.count(link)) << robot << ": spheres on " << link << ", no capsule";
@@ -109,11 +116,11 @@ void expectCovered(const std::string& robot, const std::string& last_link, const
 }
 
 TEST(LinkSpheres, PandaSpheresCoverEveryCapsuleOfTheirLink) {
-  expectCovered("panda", "panda_link7");
+  expectCovered("panda", "");  // panda_link7's J7 housing too (J1..J6 swing it)
   std::size_t n = 0;
   for (const auto& [link, s] : spheres(test::sourcePath("config/robots/panda.spheres.yaml"))) n += s.size();
   EXPECT_GE(n, 15u);
-  EXPECT_LE(n, 25u);
+  EXPECT_LE(n, 28u);
 }
 
 TEST(LinkSpheres, UrSpheresCoverEveryCapsuleOfTheirLink) {
@@ -122,6 +129,14 @@ TEST(LinkSpheres, UrSpheresCoverEveryCapsuleOfTheirLink) {
   }
   // ur10e.spheres.yaml leaves the J1 column out ("it stands on the mount and turns in place").
   expectCovered("ur10e", "wrist_3_link", {{"shoulder_link", 0}});
+}
+
+// The self-filter removes what lies in the link hull or the sphere file's filter_only
+// spheres (firmware/self_filter.hpp): together they cover every capsule the simulator's camera
+// sees, the J1 column the link hull leaves out among them (issue 18: >= 99 % of the robot's
+// points removed, measured in metrics.json's self_filter).
+TEST(LinkSpheres, UrSelfFilterSpheresCoverEveryCapsule) {
+  expectCovered("ur10e", "wrist_3_link", {}, true);
 }
 
 TEST(LinkSpheres, TheCheckFindsAnUncoveredCapsule) {  // the check itself can fail

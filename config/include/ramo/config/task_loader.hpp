@@ -18,6 +18,7 @@
 #include "ramo/config/reach.hpp"
 #include "ramo/config/task_manifold_loader.hpp"
 #include "ramo/config/urdf_loader.hpp"
+#include "ramo/core/collision/convex.hpp"
 #include "ramo/core/controller/controller.hpp"
 
 namespace ramo::config {
@@ -52,6 +53,19 @@ struct SkinCellDescription {
   int line = 0;
 };
 
+/// perception.self_filter (docs/task-format.md, "Self-filter"): what the perception side
+/// removes from each cloud frame before the index is built (firmware/self_filter.hpp).
+struct SelfFilterDescription {
+  bool robot = true;            ///< the link and tool spheres (when the task has a link hull)
+  double robot_margin = 0.01;   ///< m around each sphere
+  bool object = true;           ///< the target object's solid
+  bool has_solid = false;       ///< `solid` given in the file (else from the surface)
+  collision::ConvexObstacle solid;  ///< in {obj}
+  double object_margin = 0.005; ///< m around the solid (the object pose's error plus the camera's noise)
+  double max_joint_lag = 0.01;  ///< s: a frame this much newer than the newest joint state takes it
+  int line = 0;                 ///< of perception.self_filter (0: not in the file)
+};
+
 /// The task file with every count still dynamic (what the file says).
 struct TaskDescription {
   std::string file;
@@ -73,6 +87,9 @@ struct TaskDescription {
   std::vector<HullSphereDescription> tool_hull, traj_hull;
   std::vector<double> instances;          ///< empty: the bump centres
   std::vector<LinkSphereDescription> link_hull;   ///< hulls.links (empty: none)
+  /// The sphere file's `filter_only`: parts the camera sees that no joint moves (the J1
+  /// housing on its axis), removed from the cloud by the self-filter, never avoided.
+  std::vector<LinkSphereDescription> filter_spheres;
   bool self_collision = true;                     ///< check the arm's spheres against each other
   double self_threshold = 0.005;                  ///< m, d_th of the self-collision rows
   std::vector<SelfIgnoreDescription> self_ignore;
@@ -86,8 +103,15 @@ struct TaskDescription {
   double goal_position_tol = 1e-3, goal_orientation_tol = 0.01, stall_timeout = 2.0;
   std::vector<SkinCellDescription> skin;
   int skin_line = 0;
+  SelfFilterDescription self_filter;
   TaskManifoldDescription manifold;
 };
+
+/// The object's solid for the self-filter, in {obj}: the file's `perception.self_filter.solid`,
+/// else one from the goal surface (sphere: that sphere; cylinder_side: the cylinder standing
+/// on the object frame). False when neither (a plane, disk or box face alone does not say
+/// how far the object reaches).
+[[nodiscard]] bool objectSolid(const TaskDescription& d, collision::ConvexObstacle& solid);
 
 /// Reads and validates the task file (values, ranges, keys); no compiled count is checked yet.
 [[nodiscard]] TaskDescription loadTaskDescription(const std::string& path);

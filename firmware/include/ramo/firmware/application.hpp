@@ -27,6 +27,7 @@
 #include "ramo/firmware/clock.hpp"
 #include "ramo/firmware/cycle_stats.hpp"
 #include "ramo/firmware/perception.hpp"
+#include "ramo/firmware/self_filter.hpp"
 #include "ramo/firmware/supervisor.hpp"
 #include "ramo/hal/cia402.hpp"
 #include "ramo/hal/skin.hpp"
@@ -152,6 +153,9 @@ class Application {
   [[nodiscard]] const CycleTiming& lastCycleTiming() const { return timing_; }
   [[nodiscard]] Ctl& controller() { return *ctl_; }
   [[nodiscard]] Perception& perception() { return *perception_; }
+  /// The perception side's self-filter (self_filter.hpp); null when the task filters
+  /// nothing (no link hull and no object solid, or perception.self_filter: false).
+  [[nodiscard]] const SelfFilter<kJ>* selfFilter() const { return self_filter_.get(); }
   [[nodiscard]] const config::Task<D>& task() const { return *task_; }
   [[nodiscard]] const VecJ& velocityLimit() const { return v_max_; }
   [[nodiscard]] const VecJ& accelerationLimit() const { return a_max_; }
@@ -177,10 +181,12 @@ class Application {
   std::uint32_t driveFaults();
   void rateLimit(const VecJ& v_wanted);
   [[nodiscard]] HoldReason blockedReason() const;
+  void makeSelfFilter();
 
   std::unique_ptr<config::Task<D>> task_;
   std::unique_ptr<Ctl> ctl_;
   std::unique_ptr<Perception> perception_;
+  std::unique_ptr<SelfFilter<kJ>> self_filter_;  ///< perception_'s filter (destroyed first; perception_ no longer calls it then)
   FirmwareOptions options_;
   std::vector<hal::CanBus*> buses_;
   std::vector<std::unique_ptr<hal::Cia402BusMaster>> masters_;

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "ramo/core/collision/cloud_index.hpp"
 #include "ramo/core/so3.hpp"
@@ -54,6 +55,15 @@ struct ObjectSample {
   std::int64_t stamp_ns = 0;  ///< acquisition time on the cycle clock
 };
 
+/// A filter the producer runs on each cloud frame before the index is built (self_filter.hpp).
+class CloudFilter {
+ public:
+  virtual ~CloudFilter() = default;
+  /// Writes the points of in[0..n) to keep into out (room for n) and returns their count, or
+  /// -1 to drop the frame. `object`: the newest object pose published before it, or null.
+  virtual int apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) = 0;
+};
+
 template <int CloudCapacity>
 class PerceptionHandoff {
  public:
@@ -66,14 +76,27 @@ class PerceptionHandoff {
       : exchange_(std::make_unique<Exchange>()), max_age_s_(max_age_s), cloud_max_age_s_(cloud_max_age_s) {}
 
   // --- producer (non-RT thread) ---
-  void publishObject(const Pose& pose, std::int64_t stamp_ns) { object_.publish({pose, stamp_ns}); }
-  /// Builds the index of points[0..n) off the cycle and publishes it (O(n log n)).
+  void publishObject(const Pose& pose, std::int64_t stamp_ns) {
+    object_.publish({pose, stamp_ns});
+    producer_object_ = {pose, stamp_ns};
+    has_producer_object_ = true;
+  }
+  /// Start-up: every cloud published from now on goes through `filter` first (not owned;
+  /// null: none). Allocates the filtered frame's buffer.
+  void setFilter(CloudFilter* filter) {
+    filter_ = filter;
+    filtered_.assign(filter != nullptr ? static_cast<std::size_t>(CloudCapacity) : 0u, Vec3::Zero());
+  }
+  /// Filters points[0..n) (setFilter), builds the index off the cycle and publishes it
+  /// (O(n log n)). kDropped: the filter dropped the frame, the last index stays.
   [[nodiscard]] collision::CloudBuildStatus publishCloud(const Vec3* points, int n, std::int64_t stamp_ns) {
-    Index& back = exchange_->back();
-    const collision::CloudBuildStatus st = back.build(points, n);
-    back.setStamp(static_cast<std::uint64_t>(stamp_ns));
-    exchange_->publish();
-    return st;
+    if (filter_ != nullptr && n <= CloudCapacity) {
+      const int kept = filter_->apply(points, n, stamp_ns, has_producer_object_ ? &producer_object_ : nullptr,
+                                      filtered_.data());
+      if (kept < 0) return collision::CloudBuildStatus::kDropped;
+      return build(filtered_.data(), kept, stamp_ns);
+    }
+    return build(points, n, stamp_ns);
   }
 
   // --- consumer (the cycle) ---
@@ -102,8 +125,21 @@ class PerceptionHandoff {
   [[nodiscard]] std::int64_t lastObjectStamp() const { return last_stamp_ns_; }
 
  private:
+  collision::CloudBuildStatus build(const Vec3* points, int n, std::int64_t stamp_ns) {
+    Index& back = exchange_->back();
+    const collision::CloudBuildStatus st = back.build(points, n);
+    back.setStamp(static_cast<std::uint64_t>(stamp_ns));
+    exchange_->publish();
+    return st;
+  }
+
   std::unique_ptr<Exchange> exchange_;
   LatestValue<ObjectSample> object_;
+  // producer side only
+  CloudFilter* filter_ = nullptr;
+  std::vector<Vec3> filtered_;
+  ObjectSample producer_object_;
+  bool has_producer_object_ = false;
   double max_age_s_;
   double cloud_max_age_s_;
   std::int64_t last_stamp_ns_ = 0;

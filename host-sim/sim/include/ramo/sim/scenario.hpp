@@ -65,7 +65,10 @@ struct CloudSensor {
   double points_per_m2 = 4000.0;  ///< surface density of the samples
   double noise_m = 0.001;         ///< sigma of the isotropic Gaussian noise per point
   std::uint64_t seed = 1;
-  bool include_object = false;    ///< the controller treats the object as the goal, not an obstacle
+  /// The camera sees the object and the robot's links (capsules beside the URDF, and the
+  /// tool hull) as a real one does; the firmware's self-filter removes them (issue 18).
+  bool include_object = true;
+  bool include_robot = true;
   int max_points = 60000;
   double latency_s = 0.0;         ///< a frame sampled at t is handed over at t + latency
 };

@@ -74,7 +74,17 @@ struct PlacedSolid {
 
 /// Appends points on the camera-visible surface of `s` (every face except those facing
 /// down) at `density` points per m², each with isotropic Gaussian noise `sigma`.
-void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out);
+/// A point whose noise-free position lies inside (or on) one of `hidden_by` is not seen: the
+/// stand's top under the object, the bin's floor under a box (occlusion by contact; the
+/// camera's line of sight is not traced otherwise).
+void sampleSurface(const PlacedSolid& s, double density, double sigma, SensorRng& rng, std::vector<Vec3>& out,
+                   const std::vector<const PlacedSolid*>& hidden_by = {});
+/// Appends points on a capsule (segment a-b, radius r; world) as sampleSurface() does:
+/// side and end caps, faces looking down left out. The robot's links in the camera's frame.
+void sampleCapsule(const Vec3& a, const Vec3& b, double r, double density, double sigma, SensorRng& rng,
+                   std::vector<Vec3>& out);
+/// Surface area sampleCapsule() covers before the downward faces go (m²).
+[[nodiscard]] double capsuleArea(double length, double r);
 /// Surface area sampleSurface() covers (m²).
 [[nodiscard]] double sampledArea(const Shape& s);
 

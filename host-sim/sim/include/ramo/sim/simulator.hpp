@@ -58,6 +58,16 @@ struct SimResult {
   int skin_rows_max = 0;               ///< most skin rows in one QP
   std::uint64_t cloud_frames = 0;
   int cloud_points = 0;                ///< points of the last cloud
+  /// The self-filter against ground truth (issue 18): over every frame the firmware filtered,
+  /// the points the camera saw of the robot, of the object and of the rest, and how many of
+  /// each the filter removed. Frames it passed unfiltered or dropped are counted apart.
+  struct SelfFilterTruth {
+    bool active = false;  ///< the firmware has a self-filter
+    std::uint64_t robot_points = 0, robot_removed = 0;
+    std::uint64_t object_points = 0, object_removed = 0;
+    std::uint64_t other_points = 0, other_removed = 0;
+    std::uint64_t frames = 0, frames_unfiltered = 0, frames_dropped = 0;
+  } self_filter;
   std::string metrics_json;            ///< the content of metrics.json
   std::string report_data_json;        ///< the content of report_data.json
 };
