@@ -60,6 +60,63 @@ TEST(CampaignFile, BadValuesAreFileLineErrors) {
   EXPECT_NE(loadError("pass", head + "pass: {expected_met: 95}\n").find("pass.expected_met: a fraction in [0, 1]"), std::string::npos);
   EXPECT_NE(loadError("base", "base: ../scenarios/nope.yaml\n").find("is not a scenario file"), std::string::npos);
   EXPECT_NE(loadError("runs", head + "runs: 0\n").find("runs: 1 .. 100000"), std::string::npos);
+  EXPECT_NE(loadError("reach", head + "vary:\n  reach: {speed: 0.3}\n").find(":3: vary.reach.link: {choice: [link, ...]}"),
+            std::string::npos);
+  EXPECT_NE(loadError("reach_speed", head + "vary:\n  reach: {link: {choice: [forearm_link]}, speed: 5}\n")
+                .find("vary.reach.speed: every value must be within"),
+            std::string::npos);
+}
+
+TEST(CampaignDraws, AReachingHandStopsShortOfTheLinkWhereTheNominalRunHadIt) {
+  const Campaign c = loadCampaign(src("config/campaigns/B_reach_any_link.yaml"));
+  ASSERT_TRUE(c.reach);
+  NominalPath n;  // an arm that stands still: a forearm capsule along x at z 0.5, r 0.05
+  n.capsule_link = {"upper_arm_link", "forearm_link"};
+  n.capsule_radius = {0.06, 0.05};
+  for (int i = 0; i <= 100; ++i) {
+    n.t.push_back(0.1 * i);
+    n.arm.push_back({{Vec3(0.0, 0.0, 0.2), Vec3(0.0, 0.0, 0.5)}, {Vec3(0.0, 0.0, 0.5), Vec3(0.6, 0.0, 0.5)}});
+  }
+  int forearm = 0, refused = 0;
+  for (int run = 0; run < 60; ++run) {
+    std::vector<DrawnValue> drawn;
+    Scenario s;
+    try {
+      s = drawRun(c, run, n, drawn);
+    } catch (const config::ConfigError& e) {
+      // A link without a capsule in the (test's) arm model is refused with the file's line.
+      EXPECT_NE(std::string(e.what()).find("B_reach_any_link.yaml:2"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("has no capsule in the arm model"), std::string::npos) << e.what();
+      ++refused;
+      continue;
+    }
+    ASSERT_TRUE(s.hand) << run;
+    std::string link;
+    double time = 0, stop = 0, speed = 0, hold = 0;
+    for (const DrawnValue& d : drawn) {
+      if (d.name == "reach.link") link = d.text;
+      if (d.name == "reach.time") time = d.number;
+      if (d.name == "reach.stop") stop = d.number;
+      if (d.name == "reach.speed") speed = d.number;
+      if (d.name == "reach.hold") hold = d.number;
+    }
+    if (link == "forearm_link") {
+      ++forearm;
+      const Vec3 at = pathPosition(s.hand->path, time);
+      const double to_axis = std::hypot(at.y(), at.z() - 0.5);
+      EXPECT_NEAR(to_axis - 0.05 - s.hand->shape.size.x(), stop, 1e-9) << "run " << run;
+      EXPECT_GE(at.x(), 0.0);
+      EXPECT_LE(at.x(), 0.6);
+      EXPECT_LT((pathPosition(s.hand->path, time + hold) - at).norm(), 1e-9);  // held
+      const Vec3 before = pathPosition(s.hand->path, time - 0.1);
+      EXPECT_NEAR((before - at).norm(), 0.1 * speed, 1e-9) << "arrives at the drawn speed";
+      EXPECT_GE(speed, 0.2);
+      EXPECT_LE(speed, 0.6);
+      EXPECT_TRUE(s.hand->in_cloud && s.hand->on_skin);
+    }
+  }
+  EXPECT_GT(forearm, 3);
+  EXPECT_GT(refused, 3);
 }
 
 TEST(CampaignDraws, PureFunctionOfSeedAndIndex) {

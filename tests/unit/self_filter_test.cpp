@@ -63,16 +63,24 @@ class SelfFilterTest : public ::testing::Test {
 
 TEST_F(SelfFilterTest, RemovesTheArmAtTheFramesStampAndTheObjectAndKeepsTheRest) {
   SelfFilter<6> f(task_->chain, spheres_, settings_, 64);
-  // The forearm's middle sphere moves by J2: at q_ and at q_ with J2 turned 0.2 rad.
-  const std::size_t fore = 18;
+  // J2 turned 0.4 rad between two joint states 10 ms apart; the frame is stamped halfway.
   VecJ q_b = q_;
-  q_b[1] += 0.2;
+  q_b[1] += 0.4;
   f.recordJoints(0, q_);
   f.recordJoints(10 * kMs, q_b);
   VecJ q_mid = q_;
-  q_mid[1] += 0.1;
+  q_mid[1] += 0.2;
+  // A sphere whose centre at q_ lies outside every sphere (+ margin) at the halfway posture.
+  std::size_t fore = spheres_.size();
+  for (std::size_t i = 0; i < spheres_.size() && fore == spheres_.size(); ++i) {
+    bool clear = true;
+    for (std::size_t j = 0; j < spheres_.size(); ++j) {
+      clear = clear && (sphereAt(q_, i) - sphereAt(q_mid, j)).norm() > spheres_[j].radius + settings_.robot_margin + 0.01;
+    }
+    if (clear) fore = i;
+  }
+  ASSERT_LT(fore, spheres_.size()) << "no sphere moves off the arm's halfway posture";
   const Vec3 at_mid = sphereAt(q_mid, fore), at_a = sphereAt(q_, fore);
-  ASSERT_GT((at_mid - at_a).norm(), 0.1) << "the sphere must move further than its radius for this test";
   const double r = spheres_[fore].radius;
   const Vec3 up(0.0, 0.0, 1.0);
   std::vector<Vec3> in = {
@@ -84,13 +92,12 @@ TEST_F(SelfFilterTest, RemovesTheArmAtTheFramesStampAndTheObjectAndKeepsTheRest)
       Vec3(1.5, 1.5, 0.0)};                                     // far from everything
   std::vector<Vec3> out(in.size());
   const int kept = f.apply(in.data(), static_cast<int>(in.size()), 5 * kMs, &object_, out.data());
+  EXPECT_EQ(f.lastLabels(), (std::vector<PointLabel>{PointLabel::kRobot, PointLabel::kRobot, PointLabel::kKept,
+                                                     PointLabel::kObject, PointLabel::kKept, PointLabel::kKept}));
   ASSERT_EQ(kept, 3);
   EXPECT_EQ(out[0], in[2]);
   EXPECT_EQ(out[1], in[4]);
   EXPECT_EQ(out[2], in[5]);
-  const std::vector<PointLabel> want = {PointLabel::kRobot, PointLabel::kRobot, PointLabel::kKept,
-                                        PointLabel::kObject, PointLabel::kKept, PointLabel::kKept};
-  EXPECT_EQ(f.lastLabels(), want);
   EXPECT_EQ(f.stats().frames.load(), 1u);
   EXPECT_EQ(f.stats().removed_robot.load(), 2u);
   EXPECT_EQ(f.stats().removed_object.load(), 1u);

@@ -126,7 +126,7 @@ class CampaignLoader {
   }
 
   void vary(const YAML::Node& v, Campaign& c) const {
-    r_.allowKeys(v, {"crossing", "object", "object_moves", "solids", "hand", "obstacles", "fault"}, "vary");
+    r_.allowKeys(v, {"crossing", "object", "object_moves", "solids", "hand", "reach", "obstacles", "fault"}, "vary");
     constexpr double kPi = config::kPi;
     if (const YAML::Node n = v["crossing"]) {
       const std::string w = "vary.crossing";
@@ -201,6 +201,36 @@ class CampaignLoader {
     if (const YAML::Node n = v["hand"]) {
       if (!c.base.hand) r_.fail(n, "vary.hand: the base scenario has no hand");
       c.hand = pathShift(n, "vary.hand", "");
+    }
+    if (const YAML::Node n = v["reach"]) {
+      const std::string w = "vary.reach";
+      if (v["hand"]) r_.fail(n, "vary.reach replaces the base's hand: give vary.hand or vary.reach, not both");
+      r_.allowKeys(n, {"link", "along", "time", "speed", "heading", "elevation", "stop", "hold", "distance", "radius"}, w);
+      ReachSpec s;
+      s.line = config::lineOf(n);
+      s.link = draw(n, "link", w, 0.0);
+      if (!s.link.given || s.link.kind != Draw::Kind::kChoice) {
+        r_.fail(n, w + ".link: {choice: [link, ...]}, links of the arm model (<robot>.capsules.yaml)");
+      }
+      s.along = draw(n, "along", w, 0.5);
+      within(s.along, n, "along", w, 0.0, 1.0, "(fraction along the link's capsules)");
+      s.time = draw(n, "time", w, 5.0);
+      within(s.time, n, "time", w, 0.0, 600.0, "s");
+      s.speed = draw(n, "speed", w, 0.4);
+      within(s.speed, n, "speed", w, 0.01, 3.0, "m/s");
+      s.heading = draw(n, "heading", w, 0.0);
+      within(s.heading, n, "heading", w, -4 * kPi, 4 * kPi, "rad");
+      s.elevation = draw(n, "elevation", w, 0.0);
+      within(s.elevation, n, "elevation", w, -kPi / 2, kPi / 2, "rad");
+      s.stop = draw(n, "stop", w, 0.04);
+      within(s.stop, n, "stop", w, 0.0, 1.0, "m");
+      s.hold = draw(n, "hold", w, 1.0);
+      within(s.hold, n, "hold", w, 0.0, 600.0, "s");
+      s.distance = draw(n, "distance", w, 0.4);
+      within(s.distance, n, "distance", w, 0.05, 3.0, "m");
+      s.radius = draw(n, "radius", w, 0.04);
+      within(s.radius, n, "radius", w, 0.01, 0.3, "m");
+      c.reach = s;
     }
     if (const YAML::Node n = v["obstacles"]) {
       if (!n.IsSequence()) r_.fail(n, "vary.obstacles: a list of {name, x, y, z, time_shift, time_scale}");
@@ -352,10 +382,15 @@ NominalPath nominalPath(const Campaign& c) {
   s.hand.reset();
   s.faults.clear();
   s.object_moves.clear();
-  const SimResult r = runScenario(s, SimOptions{});
+  SimOptions o;
+  o.record_arm_path = c.reach.has_value();
+  const SimResult r = runScenario(s, o);
   NominalPath n;
   n.t = r.tool_path_t;
   n.p = r.tool_path;
+  n.arm = r.arm_path;
+  n.capsule_link = r.arm_capsule_link;
+  n.capsule_radius = r.arm_capsule_radius;
   n.time_to_goal_s = r.time_to_goal_s;
   double acc = 0.0;
   for (std::size_t i = 0; i < n.p.size(); ++i) {
@@ -364,6 +399,72 @@ NominalPath nominalPath(const Campaign& c) {
   }
   return n;
 }
+
+namespace {
+
+/// vary.reach: the hand's path towards the point of the link drawn, as the nominal run had it.
+void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal, Drawer& d, Scenario& s) {
+  const std::string link = d.text(x.link, "reach.link", "");
+  std::vector<std::size_t> caps;
+  for (std::size_t i = 0; i < nominal.capsule_link.size(); ++i) {
+    if (nominal.capsule_link[i] == link) caps.push_back(i);
+  }
+  if (caps.empty() || nominal.arm.empty()) {
+    throw config::ConfigError(c.file, x.line, "vary.reach.link: '" + link + "' has no capsule in the arm model of " +
+                                                  c.base.task_file + " (<robot>.capsules.yaml beside the URDF)");
+  }
+  const double along = d.number(x.along, "reach.along");
+  const double when = d.number(x.time, "reach.time");
+  const double speed = d.number(x.speed, "reach.speed");
+  const double heading = d.number(x.heading, "reach.heading");
+  const double elevation = d.number(x.elevation, "reach.elevation");
+  const double stop = d.number(x.stop, "reach.stop");
+  const double hold = d.number(x.hold, "reach.hold");
+  const double distance = d.number(x.distance, "reach.distance");
+  const double radius = d.number(x.radius, "reach.radius");
+  // The nominal sample nearest `when` (the run's own time if it ended earlier).
+  std::size_t k = 0;
+  while (k + 1 < nominal.t.size() && nominal.t[k + 1] <= when) ++k;
+  const auto& segs = nominal.arm[std::min(k, nominal.arm.size() - 1)];
+  // The point `along` the link's capsules laid end to end, and that capsule's axis and radius.
+  double total = 0.0;
+  for (std::size_t i : caps) total += (segs[i].second - segs[i].first).norm();
+  double at = along * total;
+  std::size_t ci = caps.back();
+  for (std::size_t i : caps) {
+    const double len = (segs[i].second - segs[i].first).norm();
+    ci = i;
+    if (at <= len) break;
+    at -= len;
+  }
+  const Vec3 a = segs[ci].first, b = segs[ci].second;
+  const double len = (b - a).norm();
+  const Vec3 axis = len > 1e-9 ? Vec3((b - a) / len) : Vec3::UnitZ();
+  const Vec3 point = a + std::clamp(at, 0.0, len) * axis;
+  // The direction it comes from, made normal to the link's axis (towards the link's side).
+  Vec3 u(std::cos(elevation) * std::cos(heading), std::cos(elevation) * std::sin(heading), std::sin(elevation));
+  u -= u.dot(axis) * axis;
+  if (u.norm() < 1e-6) u = axis.unitOrthogonal();
+  u.normalize();
+  const Vec3 stop_at = point + (nominal.capsule_radius[ci] + stop + radius) * u;
+  const Vec3 start = stop_at + distance * u;
+  const double travel = distance / std::max(1e-3, speed);
+  MovingSolid h;
+  h.name = "hand";
+  h.shape = {ShapeKind::kSphere, Vec3(radius, 0.0, 0.0)};
+  const double t0 = std::max(0.0, when - travel);
+  h.path.push_back({t0, start});
+  h.path.push_back({when, stop_at});
+  if (hold > 1e-3) h.path.push_back({when + hold, stop_at});
+  h.path.push_back({when + hold + travel, start});
+  h.visible_from = t0;
+  h.visible_to = when + hold + travel;
+  h.in_cloud = true;  // a depth camera over the cell sees the hand as well as the skin does
+  h.on_skin = true;
+  s.hand = h;
+}
+
+}  // namespace
 
 Scenario drawRun(const Campaign& c, int index, const NominalPath& nominal, std::vector<DrawnValue>& drawn) {
   drawn.clear();
@@ -471,6 +572,7 @@ Scenario drawRun(const Campaign& c, int index, const NominalPath& nominal, std::
     s.obstacles.clear();
     s.obstacles.push_back(std::move(m));
   }
+  if (c.reach) reachHand(c, *c.reach, nominal, d, s);
   if (c.fault) {
     const FaultSpec& f = *c.fault;
     FaultEvent e;

@@ -58,6 +58,7 @@ RunRecord record(int index, std::vector<DrawnValue> drawn, const SimResult& r) {
   rec.stall_events = r.stall_events;
   rec.qp_fallbacks = r.qp_fallbacks;
   rec.sim_time_s = r.sim_time_s;
+  rec.self_filter = r.self_filter;
   return rec;
 }
 

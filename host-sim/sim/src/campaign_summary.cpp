@@ -14,6 +14,26 @@ namespace ramo::sim {
 
 namespace {
 
+/// The runs' self-filter counts summed.
+SimResult::SelfFilterTruth selfFilterTotal(const CampaignResult& r) {
+  SimResult::SelfFilterTruth t;
+  for (const RunRecord& rec : r.runs) {
+    const SimResult::SelfFilterTruth& f = rec.self_filter;
+    t.active = t.active || f.active;
+    t.robot_points += f.robot_points;
+    t.robot_removed += f.robot_removed;
+    t.object_points += f.object_points;
+    t.object_removed += f.object_removed;
+    t.other_points += f.other_points;
+    t.other_removed += f.other_removed;
+    t.frames += f.frames;
+    t.frames_unfiltered += f.frames_unfiltered;
+    t.frames_dropped += f.frames_dropped;
+  }
+  return t;
+}
+
+
 Json optOrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 std::string num(double v) {
@@ -116,6 +136,7 @@ std::string campaignSummaryJson(const Campaign& c, const CampaignResult& r) {
   for (RunOutcome o : kOutcomes) {
     outcomes[toString(o)] = std::count_if(r.runs.begin(), r.runs.end(), [o](const RunRecord& x) { return x.outcome == o; });
   }
+  const SimResult::SelfFilterTruth filter = selfFilterTotal(r);
   Json thresholds = {{"expected_met", optOrNull(c.thresholds.expected_met)},
                      {"contact_free", optOrNull(c.thresholds.contact_free)},
                      {"goal_reached", optOrNull(c.thresholds.goal_reached)}};
@@ -127,6 +148,7 @@ std::string campaignSummaryJson(const Campaign& c, const CampaignResult& r) {
                   {"contact_free", r.contact_free},
                   {"goal_reached", r.goal_reached},
                   {"outcomes", outcomes},
+                  {"self_filter", selfFilterJson(filter)},
                   {"thresholds", thresholds},
                   {"passed", r.passed()},
                   {"threshold_failures", r.threshold_failures},
@@ -186,6 +208,15 @@ std::string campaignSummaryHtml(const Campaign& c, const CampaignResult& r) {
          std::to_string(k) + "</td><td>" + fixed(100.0 * k / n, 1) + " %</td><td></td></tr>\n";
   }
   h += "</table>\n";
+  if (const SimResult::SelfFilterTruth f = selfFilterTotal(r); f.active) {
+    const auto pct = [](std::uint64_t a, std::uint64_t b) { return b > 0 ? fixed(100.0 * static_cast<double>(a) / static_cast<double>(b), 2) + " %" : std::string("-"); };
+    h += "<h2>Self-filter (all runs)</h2>\n<table><tr><th>points the camera saw of</th><th>points</th><th>removed</th></tr>\n";
+    h += "<tr><td style=\"text-align:left\">the robot</td><td>" + std::to_string(f.robot_points) + "</td><td>" + pct(f.robot_removed, f.robot_points) + "</td></tr>\n";
+    h += "<tr><td style=\"text-align:left\">the object</td><td>" + std::to_string(f.object_points) + "</td><td>" + pct(f.object_removed, f.object_points) + "</td></tr>\n";
+    h += "<tr><td style=\"text-align:left\">the rest</td><td>" + std::to_string(f.other_points) + "</td><td>" + pct(f.other_removed, f.other_points) + "</td></tr>\n";
+    h += "</table>\n<p>" + std::to_string(f.frames) + " frames filtered, " + std::to_string(f.frames_unfiltered) +
+         " passed whole before the first joint state, " + std::to_string(f.frames_dropped) + " dropped.</p>\n";
+  }
 
   // One scatter per drawn numeric value: x the value, y the run's minimum clearance.
   h += "<h2>Outcome against each drawn value</h2>\n<p>y: ground-truth minimum clearance (m, clipped to "

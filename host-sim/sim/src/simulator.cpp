@@ -588,6 +588,14 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     if (k % 10 == 0) {
       res.tool_path_t.push_back(t_after);
       res.tool_path.push_back(kin.tool.p);
+      if (opt.record_arm_path) {
+        std::vector<std::pair<Vec3, Vec3>> segs;
+        for (const ArmCapsule& cap : arm.capsules) {
+          const Pose& body = kin.body[static_cast<std::size_t>(cap.body)];
+          segs.emplace_back(body * cap.a, body * cap.b);
+        }
+        res.arm_path.push_back(std::move(segs));
+      }
     }
     if (st == firmware::SupervisorState::kDone && done_at < 0) done_at = k;
     if ((st == firmware::SupervisorState::kSafeStop || st == firmware::SupervisorState::kQuickStop ||
@@ -808,6 +816,12 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   res.cloud_frames = cloud_frames;
   res.cloud_points = static_cast<int>(cloud.pts.size());
   res.self_filter = filter_truth;
+  if (opt.record_arm_path) {
+    for (const ArmCapsule& cap : arm.capsules) {
+      res.arm_capsule_link.push_back(cap.link);
+      res.arm_capsule_radius.push_back(cap.radius);
+    }
+  }
   const Expected& ex = sc.expected;
   checkExpectations(ex, app.state() == firmware::SupervisorState::kStopped && app.faults() != 0u, fault_text, res);
   const Json metrics = metricsJson(res, app.stats().overruns);

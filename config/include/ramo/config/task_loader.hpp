@@ -57,7 +57,7 @@ struct SkinCellDescription {
 /// removes from each cloud frame before the index is built (firmware/self_filter.hpp).
 struct SelfFilterDescription {
   bool robot = true;            ///< the link and tool spheres (when the task has a link hull)
-  double robot_margin = 0.01;   ///< m around each sphere
+  double robot_margin = 0.005;  ///< m around each sphere (see docs/firmware.md, "Self-filter": a wider band hides obstacles)
   bool object = true;           ///< the target object's solid
   bool has_solid = false;       ///< `solid` given in the file (else from the surface)
   collision::ConvexObstacle solid;  ///< in {obj}

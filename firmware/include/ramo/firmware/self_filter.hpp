@@ -118,7 +118,7 @@ struct SelfFilterSphere {
 };
 
 struct SelfFilterSettings {
-  double robot_margin = 0.01;    ///< m added to every link and tool sphere
+  double robot_margin = 0.005;   ///< m added to every link and tool sphere
   bool object = false;           ///< remove the object's points (object_solid is set)
   collision::ConvexObstacle object_solid;  ///< sphere, box, cylinder or capsule; pose = in {obj}
   double object_margin = 0.01;   ///< m added around the object's solid

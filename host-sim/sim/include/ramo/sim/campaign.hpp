@@ -58,6 +58,14 @@ struct PathShiftSpec {
   Draw x, y, z, time_shift, time_scale;
   int line = 0;
 };
+/// `vary.reach`: a person's hand reaching towards a drawn point of the arm (issue 18): it
+/// comes from `distance` m away along a drawn direction at `speed`, stops `stop` m short of
+/// where the link's surface was at `time` in the nominal run, stays `hold` s and withdraws
+/// (replaces the base's hand; seen by the camera and the skin).
+struct ReachSpec {
+  Draw link, along, time, speed, heading, elevation, stop, hold, distance, radius;
+  int line = 0;
+};
 /// `vary.fault`: one fault of a drawn type on a drawn joint or bus at a drawn time.
 struct FaultSpec {
   Draw type, joint, bus, time;
@@ -82,6 +90,7 @@ struct Campaign {
   std::optional<ObjectMovesSpec> object_moves;
   std::vector<SolidShiftSpec> solids;
   std::optional<PathShiftSpec> hand;
+  std::optional<ReachSpec> reach;
   std::vector<PathShiftSpec> obstacles;
   std::optional<FaultSpec> fault;
   CampaignThresholds thresholds;
@@ -97,6 +106,10 @@ struct NominalPath {
   std::vector<Vec3> p;
   std::vector<double> arc;  ///< cumulative length, m
   std::optional<double> time_to_goal_s;
+  /// The arm's capsules (the simulator's ground truth) at each t: where `vary.reach` aims.
+  std::vector<std::string> capsule_link;
+  std::vector<double> capsule_radius;
+  std::vector<std::vector<std::pair<Vec3, Vec3>>> arm;  ///< [sample][capsule] segment ends, world
   [[nodiscard]] double length() const { return arc.empty() ? 0.0 : arc.back(); }
   /// Point at a fraction of the length (clamped to [0, 1]) and the time the nominal run was there.
   void at(double fraction, Vec3& point, double& time) const;
@@ -128,6 +141,7 @@ struct RunRecord {
   int stall_events = 0;        ///< times the controller's stall monitor rose
   int qp_fallbacks = 0;
   double sim_time_s = 0.0;
+  SimResult::SelfFilterTruth self_filter;  ///< the run's self-filter against ground truth
   std::string out_dir;         ///< failed runs keep their full outputs here ("" otherwise)
 };
 

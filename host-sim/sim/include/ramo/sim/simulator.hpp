@@ -21,6 +21,8 @@ struct SimOptions {
   /// session.yaml, bus.log.gz, perception.bin.gz and golden.txt.gz (the commands this run
   /// sent, for `ramo session replay` and tests/replay).
   bool record = false;
+  /// Fill SimResult::arm_path (the campaigns' nominal run: where `vary.reach` aims).
+  bool record_arm_path = false;
 };
 
 struct SimResult {
@@ -42,6 +44,11 @@ struct SimResult {
   std::string hold_reason;                ///< why the supervisor holds/held the approach ("" = never)
   std::vector<double> tool_path_t;        ///< s: the tool position every 10 cycles (campaigns' nominal path)
   std::vector<Vec3> tool_path;            ///< m, world
+  /// With SimOptions::record_arm_path: the arm's capsules at each tool_path_t (segment ends,
+  /// world), their links and radii.
+  std::vector<std::vector<std::pair<Vec3, Vec3>>> arm_path;
+  std::vector<std::string> arm_capsule_link;
+  std::vector<double> arm_capsule_radius;
   std::uint64_t cycles = 0;
   double max_step_us = 0.0;               ///< wall clock, worst application cycle (not deterministic)
   std::vector<std::string> faults;        ///< supervisor fault reasons (fwFaultText)
