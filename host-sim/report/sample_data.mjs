@@ -86,7 +86,7 @@ for (let k = 0; k < 600; ++k) manifold.push(onSphere(obj.pose, 0.045, true));
 
 // 3D frames at 30 Hz
 const F = Math.round(T * 30) + 1;
-const frames = { t: [], links: [], tool_hull: [], traj_hull: [], path: [], nominal_path: [], obstacles: [], hand: [], object_pose: [], state: [] };
+const frames = { t: [], links: [], tool_hull: [], traj_hull: [], link_hull: [], path: [], nominal_path: [], obstacles: [], hand: [], object_pose: [], state: [] };
 for (let k = 0; k < 30; ++k) frames.nominal_path.push(toolAt(k / 29, 0));
 const obstacleAt = (t) => [0.5, 0.25 * (t - 3.4), 0.37];
 const handAt = (t) => (t < 4.0 ? null : [0.15, 0.6 - 0.06 * (t - 4), 0.55 - 0.02 * (t - 4)]);
@@ -101,6 +101,12 @@ for (let i = 0; i < F; ++i) {
   frames.t.push(t);
   frames.links.push(links);
   frames.tool_hull.push(hullOf(links));
+  // three spheres along every arm segment; the segment nearest the obstacle's path flagged
+  const lh = [];
+  for (let k = 1; k + 2 < links.length; ++k) {
+    for (const w of [0.25, 0.5, 0.75]) lh.push([...lerp(links[k], links[k + 1], w), 0.05, k === 2 + (i % 2) ? 1 : 0]);
+  }
+  frames.link_hull.push(lh);
   const th = [];
   for (let h = 1; h <= 5; ++h) th.push(...hullOf(fk(qAt(Math.min(s + 0.06 * h, 1), chi))).slice(1));
   frames.traj_hull.push(th);
@@ -159,7 +165,7 @@ const data = {
 };
 if (minimal) {
   delete data.scene.cloud; delete data.scene.manifold;
-  delete data.frames.hand; delete data.frames.obstacles; delete data.frames.traj_hull;
+  delete data.frames.hand; delete data.frames.obstacles; delete data.frames.traj_hull; delete data.frames.link_hull;
   delete data.plots.chi_B; delete data.plots.clearance;
   data.plots.sd[10] = null; data.plots.tool[2][20] = null;
   data.frames.links[5] = [];

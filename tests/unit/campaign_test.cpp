@@ -113,6 +113,7 @@ TEST(CampaignDraws, AReachingHandStopsShortOfTheLinkWhereTheNominalRunHadIt) {
       EXPECT_GE(speed, 0.2);
       EXPECT_LE(speed, 0.6);
       EXPECT_TRUE(s.hand->in_cloud && s.hand->on_skin);
+      EXPECT_DOUBLE_EQ(s.hand->keep_off, stop) << "it stops short of the arm as it is, too";
     }
   }
   EXPECT_GT(forearm, 3);

@@ -134,7 +134,7 @@ function buildHeader(data) {
 const kColors = {
   arm: 0x3b4650, joint: 0xf28c28, tool_hull: 0x2f7ed8, traj_hull: 0x3cb371, path: 0xd62728,
   nominal: 0x555555, obstacle: 0xe53935, hand: 0xc2185b, cloud: 0x6a7fa0, manifold: 0xd4a017,
-  boxes: 0x444444, object: 0xb8860b,
+  boxes: 0x444444, object: 0xb8860b, link_hull: 0x7a8ca8, link_near: 0xff5722,
 };
 
 /// Reuses meshes from frame to frame (only their transforms change).
@@ -267,6 +267,9 @@ class Replay {
       translucent(kColors.tool_hull, 0.35));
     this.trajHullPool = new MeshPool(this.layer('traj_hull', 'trajectory hulls (H)', kColors.traj_hull), this.unitSphere,
       translucent(kColors.traj_hull, 0.12));
+    const linkHull = this.layer('link_hull', 'link hull (nearest link orange)', kColors.link_hull);
+    this.linkHullPool = new MeshPool(linkHull, this.unitSphere, translucent(kColors.link_hull, 0.15));
+    this.linkNearPool = new MeshPool(linkHull, this.unitSphere, translucent(kColors.link_near, 0.45));
     this.pathGroup = this.layer('path', 'deformed path f(s, χ)', kColors.path);
     this.pathMat = new THREE.LineBasicMaterial({ color: kColors.path });
     this.pathLine = null;
@@ -363,6 +366,16 @@ class Replay {
       pool.end();
     }
 
+    // [x, y, z, r, nearest]: the spheres of the link nearest anything in orange
+    this.linkHullPool.begin(); this.linkNearPool.begin();
+    for (const e of arr(at('link_hull'))) {
+      const s = sphere4(e);
+      if (!s) continue;
+      const m = (isArr(e) && num(e[4]) === 1 ? this.linkNearPool : this.linkHullPool).next();
+      m.position.copy(s.c); m.scale.setScalar(s.r);
+    }
+    this.linkHullPool.end(); this.linkNearPool.end();
+
     if (this.pathLine) { this.pathGroup.remove(this.pathLine); this.pathLine.geometry.dispose(); this.pathLine = null; }
     const path = arr(at('path')).map(vec3).filter(Boolean);
     if (path.length >= 2) {
@@ -429,7 +442,8 @@ function buildLegend(replay) {
   lg.replaceChildren();
   const fr = replay.frames;
   const some = (key) => arr(fr[key]).some((x) => (isArr(x) ? x.length > 0 : !!x));
-  const dynamic = { arm: 'links', tool_hull: 'tool_hull', traj_hull: 'traj_hull', path: 'path', obstacles: 'obstacles', hand: 'hand' };
+  const dynamic = { arm: 'links', tool_hull: 'tool_hull', traj_hull: 'traj_hull', link_hull: 'link_hull', path: 'path',
+    obstacles: 'obstacles', hand: 'hand' };
   for (const [name, l] of Object.entries(replay.layers)) {
     if (!(name in dynamic ? some(dynamic[name]) : l.group.children.length)) continue;
     const lab = el('label');

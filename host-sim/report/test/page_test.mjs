@@ -108,6 +108,9 @@ try {
     const canvases = await page.locator('#plots .uplot canvas').count();
     const expectPlots = p.minimal ? 8 : 9;
     check(p.name, info.plots === expectPlots && canvases === expectPlots, `${expectPlots} uPlot plots (page: ${info.plots}, canvases: ${canvases})`);
+    if (p.name === 'sample_full') {
+      check(p.name, (await page.locator('#legend input[data-layer="link_hull"]').count()) === 1, 'the legend lists the link hull');
+    }
     const verdict = await page.locator('#verdict').textContent();
     check(p.name, /MET/.test(verdict) && !/NOT MET/.test(verdict), `the header shows the verdict ("${verdict}")`);
 

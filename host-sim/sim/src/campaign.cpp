@@ -403,7 +403,8 @@ NominalPath nominalPath(const Campaign& c) {
 namespace {
 
 /// vary.reach: the hand's path towards the point of the link drawn, as the nominal run had it.
-void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal, Drawer& d, Scenario& s) {
+void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal, Drawer& d, Scenario& s,
+               std::vector<DrawnValue>& drawn) {
   const std::string link = d.text(x.link, "reach.link", "");
   std::vector<std::size_t> caps;
   for (std::size_t i = 0; i < nominal.capsule_link.size(); ++i) {
@@ -441,18 +442,61 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
   const double len = (b - a).norm();
   const Vec3 axis = len > 1e-9 ? Vec3((b - a) / len) : Vec3::UnitZ();
   const Vec3 point = a + std::clamp(at, 0.0, len) * axis;
-  // The direction it comes from, made normal to the link's axis (towards the link's side).
-  Vec3 u(std::cos(elevation) * std::cos(heading), std::cos(elevation) * std::sin(heading), std::sin(elevation));
-  u -= u.dot(axis) * axis;
-  if (u.norm() < 1e-6) u = axis.unitOrthogonal();
-  u.normalize();
-  const Vec3 stop_at = point + (nominal.capsule_radius[ci] + stop + radius) * u;
-  const Vec3 start = stop_at + distance * u;
+  // The direction it comes from, made normal to the link's axis. A person reaches past
+  // nothing: a direction whose straight path (out, approach, hold, back) would bring the hand
+  // nearer than `stop` to any part of the nominal arm, other links included, is drawn again
+  // (up to 32 times; the first 200 runs of B_reach_any_link went through the shoulder or the
+  // forearm on their way to another link in 11 of their 15 contacts).
   const double travel = distance / std::max(1e-3, speed);
+  const double t0 = std::max(0.0, when - travel);
+  const auto capsuleGap = [&](const Vec3& p, std::size_t sample) {
+    double g = 1e9;
+    const auto& sg = nominal.arm[std::min(sample, nominal.arm.size() - 1)];
+    for (std::size_t j = 0; j < sg.size(); ++j) {
+      const Vec3 ab = sg[j].second - sg[j].first;
+      const double tt = std::clamp((p - sg[j].first).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+      g = std::min(g, (p - (sg[j].first + tt * ab)).norm() - nominal.capsule_radius[j] - radius);
+    }
+    return g;
+  };
+  const auto sampleAt = [&](double t) {
+    std::size_t i = 0;
+    while (i + 1 < nominal.t.size() && nominal.t[i + 1] <= t) ++i;
+    return i;
+  };
+  double h_heading = heading, h_elevation = elevation;
+  Vec3 stop_at, start;
+  double best = -1e9;  // the nearest the best direction so far comes to the nominal arm, beyond `stop`
+  int attempts = 0;
+  for (; attempts < 32 && best < -1e-3;) {
+    ++attempts;
+    Vec3 u(std::cos(h_elevation) * std::cos(h_heading), std::cos(h_elevation) * std::sin(h_heading), std::sin(h_elevation));
+    u -= u.dot(axis) * axis;
+    if (u.norm() < 1e-6) u = axis.unitOrthogonal();
+    u.normalize();
+    const Vec3 at_stop = point + (nominal.capsule_radius[ci] + stop + radius) * u, at_start = at_stop + distance * u;
+    double worst = 1e9;
+    for (double t = t0; t <= when + hold + travel; t += 0.05) {
+      const double w = t < when ? (when - t) / std::max(1e-9, when - t0) : t <= when + hold ? 0.0 : (t - when - hold) / travel;
+      worst = std::min(worst, capsuleGap(at_stop + w * (at_start - at_stop), sampleAt(t)) - stop);
+    }
+    if (worst > best) {  // none clear after 32: the least obstructed (the run's hand.keep_off still holds)
+      best = worst;
+      stop_at = at_stop;
+      start = at_start;
+      for (DrawnValue& v : drawn) {
+        if (v.name == "reach.heading") v.number = h_heading;
+        if (v.name == "reach.elevation") v.number = h_elevation;
+      }
+    }
+    const auto redraw = [&](const Draw& dr, double v) { return dr.kind == Draw::Kind::kUniform ? dr.lo + (dr.hi - dr.lo) * d.uniform() : v; };
+    h_heading = redraw(x.heading, h_heading);
+    h_elevation = redraw(x.elevation, h_elevation);
+  }
+  drawn.push_back({"reach.attempts", static_cast<double>(attempts), ""});
   MovingSolid h;
   h.name = "hand";
   h.shape = {ShapeKind::kSphere, Vec3(radius, 0.0, 0.0)};
-  const double t0 = std::max(0.0, when - travel);
   h.path.push_back({t0, start});
   h.path.push_back({when, stop_at});
   if (hold > 1e-3) h.path.push_back({when + hold, stop_at});
@@ -461,6 +505,9 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
   h.visible_to = when + hold + travel;
   h.in_cloud = true;  // a depth camera over the cell sees the hand as well as the skin does
   h.on_skin = true;
+  // A person stops short of the arm as it is, not as it was in the nominal run (the object and
+  // the bin move the arm's path by centimetres): never nearer than `stop` to any link.
+  h.keep_off = stop;
   s.hand = h;
 }
 
@@ -572,7 +619,7 @@ Scenario drawRun(const Campaign& c, int index, const NominalPath& nominal, std::
     s.obstacles.clear();
     s.obstacles.push_back(std::move(m));
   }
-  if (c.reach) reachHand(c, *c.reach, nominal, d, s);
+  if (c.reach) reachHand(c, *c.reach, nominal, d, s, drawn);
   if (c.fault) {
     const FaultSpec& f = *c.fault;
     FaultEvent e;

@@ -198,7 +198,7 @@ class Loader {
     }
     if (root["hand"]) {
       const YAML::Node h = root["hand"];
-      r_.allowKeys(h, {"radius", "path", "visible", "in_cloud"}, "hand");
+      r_.allowKeys(h, {"radius", "path", "visible", "in_cloud", "keep_off"}, "hand");
       MovingSolid m;
       m.name = "hand";
       m.shape.kind = ShapeKind::kSphere;
@@ -206,6 +206,7 @@ class Loader {
       m.path = path(r_.required(h, "path", "hand"), "hand.path");
       visible(h, m, "hand");
       m.in_cloud = h["in_cloud"] ? r_.boolean(h["in_cloud"], "hand.in_cloud") : false;
+      if (h["keep_off"]) m.keep_off = r_.within(h["keep_off"], "hand.keep_off (m)", 0.0, 1.0, "a person stops millimetres to 1 m short");
       m.on_skin = true;
       s.hand = std::move(m);
     }

@@ -34,7 +34,8 @@ class World {
       out.solids.push_back({m.shape, Pose{m.R, pathPosition(m.path, t)}, m.in_cloud, m.on_skin});
     }
     out.hand_present = false;
-    if (s_.hand && visibleAt(*s_.hand, t)) {
+    // A hand that keeps off the arm depends on the arm: the run's loop places it.
+    if (s_.hand && s_.hand->keep_off <= 0.0 && visibleAt(*s_.hand, t)) {
       out.hand = pathPosition(s_.hand->path, t);
       out.hand_present = true;
       out.solids.push_back({s_.hand->shape, Pose{Mat3::Identity(), out.hand}, s_.hand->in_cloud, true});

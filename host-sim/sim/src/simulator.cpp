@@ -248,6 +248,11 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     }
   }
   SensorRng robot_rng(sc.cloud.seed ^ 0x526F626F74ull);  // "Robot"
+  // A hand that keeps off the arm (hand.keep_off, campaigns' vary.reach): placed each cycle
+  // by the loop from the arm as it is, so the camera samples it at acquisition, as the robot.
+  const bool hand_reacts = sc.hand && sc.hand->keep_off > 0.0;
+  bool hand_placed = false;
+  Vec3 hand_at = Vec3::Zero();
   ChainData<kJ> robot_kin;
   double cloud_density = sc.cloud.points_per_m2;  // of the last frame sampled (the robot's too)
 
@@ -285,6 +290,12 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     f.n_object = f.pts.size() - f.n_other;
   };
   const auto addRobot = [&](const VecJ& q, CloudFrame& f) {
+    if (hand_reacts && hand_placed && sc.hand->in_cloud) {  // the scene's, counted with the rest
+      std::vector<Vec3> hp;
+      sampleSurface({sc.hand->shape, Pose{Mat3::Identity(), hand_at}}, cloud_density, sc.cloud.noise_m, robot_rng, hp);
+      f.pts.insert(f.pts.begin() + static_cast<std::ptrdiff_t>(f.n_other), hp.begin(), hp.end());
+      f.n_other += hp.size();
+    }
     if (robot_in_cloud) {
       forwardKinematics(chain, robot_kin, q);
       for (const ArmCapsule& c : arm.capsules) {
@@ -376,7 +387,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
   Json frames = {{"t", Json::array()},         {"links", Json::array()}, {"tool_hull", Json::array()},
                  {"traj_hull", Json::array()}, {"path", Json::array()},  {"obstacles", Json::array()},
                  {"hand", Json::array()},      {"object_pose", Json::array()}, {"state", Json::array()},
-                 {"skin_cells", Json::array()}};
+                 {"skin_cells", Json::array()}, {"link_hull", Json::array()}};
   Json nominal_path = Json::array();
   Json plots = {{"t", Json::array()},   {"s", Json::array()},    {"sd", Json::array()},
                 {"orientation_error", Json::array()}, {"clearance", Json::array()}, {"qp_iterations", Json::array()}};
@@ -510,6 +521,37 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
     forwardKinematics(chain, kin, q_plant);
     const double t_after = t + dt;
     world.at(t_after, now);
+    if (hand_reacts) {
+      // The scripted position unless it is nearer than keep_off to the arm as it is now; then
+      // the hand waits where it was.
+      const MovingSolid& h = *sc.hand;
+      if (visibleAt(h, t_after)) {
+        const Vec3 want = pathPosition(h.path, t_after);
+        double gap = kInf;
+        for (const ArmCapsule& cap : arm.capsules) {
+          const Pose& body = kin.body[static_cast<std::size_t>(cap.body)];
+          const Vec3 a = body * cap.a, ab = body * cap.b - a;
+          const double tt = std::clamp((want - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+          gap = std::min(gap, (want - (a + tt * ab)).norm() - cap.radius);
+        }
+        for (int i = 0; i < cfg.tool_hull.count; ++i) {
+          const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
+          gap = std::min(gap, (want - kin.tool * sp.centre).norm() - sp.radius);
+        }
+        // Not shown before its path is clear of the arm: nobody puts a hand into a robot.
+        if (gap - h.shape.size.x() >= h.keep_off) {
+          hand_at = want;
+          hand_placed = true;
+        }
+        if (hand_placed) {
+          now.hand = hand_at;
+          now.hand_present = true;
+          now.solids.push_back({h.shape, Pose{Mat3::Identity(), hand_at}, h.in_cloud, true});
+        }
+      } else {
+        hand_placed = false;
+      }
+    }
     // Ground-truth clearance of the tool hull against every solid, obstacle and the hand
     // (the object is the goal, not an obstacle); the arm's link capsules apart: measured,
     // judged only by expected.min_arm_clearance (docs/scenario-format.md, "Ground truth").
@@ -660,6 +702,16 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
         th.push_back(Json::array({c.x(), c.y(), c.z(), sp.radius}));
       }
       frames["tool_hull"].push_back(th);
+      // The link hull, the spheres of the link the controller found nearest anything flagged
+      // (docs/report-data.md): mm-rounded, 33 spheres at 30 Hz are ~40 % of a B report.
+      Json lh = Json::array();
+      const auto mm = [](double x) { return std::round(x * 1e4) / 1e4; };
+      const int nearest = app.controllerOutputs().closest_link_body;
+      for (const collision::LinkSphere& ls : cfg.link_hull) {
+        const Vec3 c = kin.body[static_cast<std::size_t>(ls.body)] * ls.centre;
+        lh.push_back(Json::array({mm(c.x()), mm(c.y()), mm(c.z()), ls.radius, ls.body == nearest ? 1 : 0}));
+      }
+      frames["link_hull"].push_back(lh);
       Json trh = Json::array(), path = Json::array();
       if (ctl.started()) {
         for (int h = 0; h < kH; ++h) {

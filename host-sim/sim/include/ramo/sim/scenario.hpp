@@ -48,6 +48,10 @@ struct MovingSolid {
   double visible_from = -1e300, visible_to = 1e300;  ///< s
   bool in_cloud = true;  ///< seen by the depth camera
   bool on_skin = true;   ///< seen by the skin cells
+  /// The hand only (> 0): a person who stops short. The hand never moves nearer than this to
+  /// the arm as it is (its link capsules and the tool hull, ground truth): where its path would,
+  /// it waits where it is; if the arm comes nearer, that is the arm's doing.
+  double keep_off = 0.0;
 };
 
 /// A scripted move of the object: from its pose at `t` to `pose` at `t + duration`
