@@ -178,7 +178,8 @@ TaskDescription loadTaskDescription(const std::string& path) {
   // robot
   const YAML::Node robot = P.required(root, "robot", "the task file");
   d.robot_line = lineOf(robot);
-  P.allowKeys(robot, {"urdf", "base", "tip", "tool_offset", "joint_acceleration"}, "robot");
+  P.allowKeys(robot, {"urdf", "base", "tip", "tool_offset", "joint_acceleration", "rest_posture"}, "robot");
+  if (robot["rest_posture"].IsDefined()) d.rest_posture = P.list(robot["rest_posture"], "robot.rest_posture");
   d.urdf = resolve(path, P.text(P.required(robot, "urdf", "robot"), "robot.urdf"));
   d.base_link = P.text(P.required(robot, "base", "robot"), "robot.base");
   d.tip_link = P.text(P.required(robot, "tip", "robot"), "robot.tip");
@@ -311,7 +312,8 @@ TaskDescription loadTaskDescription(const std::string& path) {
                              {"k_safe", &g.k_safe},  {"w_safe", &g.w_safe},  {"safe_fraction", &g.safe_fraction},
                              {"damping_max", &g.damping_max}, {"damping_zone", &g.damping_zone},
                              {"orientation_floor", &g.orientation_floor}, {"skin_reaction_time", &g.skin_reaction_time},
-                             {"k_limit", &g.k_limit}, {"w_limit", &g.w_limit}, {"limit_zone", &g.limit_zone}};
+                             {"k_limit", &g.k_limit}, {"w_limit", &g.w_limit}, {"limit_zone", &g.limit_zone},
+                             {"k_rest", &g.k_rest}, {"w_rest", &g.w_rest}, {"rest_speed", &g.rest_speed}};
     std::vector<std::string> keys;
     for (const Entry& e : entries) keys.emplace_back(e.key);
     P.allowKeys(n, keys, "gains");

@@ -39,6 +39,7 @@ robot:
     position: [0.0, 0.0, 0.16]
     rpy: [0.0, 0.0, 0.0]
   joint_acceleration: 4.0          # rad/s^2, every joint (stops and the QP's acceleration bounds)
+  rest_posture: [0.374, 0.406, 0.825, -1.716, -0.951, 0.492, 1.0]   # rad: A0_panda's start (its IK solution); the self-motion goes here (issue 18)
 model:
   file: ../models/gripper.yaml     # learned by: ramo learn config/demos/gripper/*.csv
   frame: object                    # the learned path moves with the object...

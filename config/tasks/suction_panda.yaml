@@ -29,6 +29,7 @@ robot:
     position: [0.0, 0.0, 0.12]
     rpy: [0.0, 0.0, 0.0]
   joint_acceleration: 4.0          # rad/s^2
+  rest_posture: [-0.075, -0.773, -0.558, -1.949, -0.396, 1.280, -0.615]   # rad: B_panda's start (its IK solution); the self-motion goes here (issue 18)
 model:
   file: ../models/bin.yaml         # learned by: ramo learn config/demos/bin/*.csv (vertical entry, fig. 2)
   frame: object

@@ -9,7 +9,7 @@ if(RAMO_BUILD_TOOLS)
     # 20 runs cannot resolve the files' 200-run thresholds (one run is 5 %): the smoke runs
     # allow one miss in 20 (-> 0.9 met) and keep "no contact" at the file's value where it is
     # 100 %, else one in 20. The 200-run figures are the acceptance (closing notes).
-    foreach(_c A_crossing B_bin_shifted C_object_moves D_blocker_leaves E_faults)
+    foreach(_c A_crossing B_bin_shifted B_reach_any_link C_object_moves D_blocker_leaves E_faults)
       if(_c STREQUAL "A_crossing")
         set(_thr --threshold expected_met=0.85 --threshold contact_free=0.95)
       else()

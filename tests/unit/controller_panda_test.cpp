@@ -114,6 +114,27 @@ TEST(ControllerPanda, PerturbedStartsAndObjectPlacesReachTheGoal) {
   std::printf("Panda B, 10 perturbed starts: largest joint-3 drift %.3f rad\n", worst_drift);
 }
 
+TEST(ControllerPanda, TheRestPostureTakesTheSelfMotion) {
+  // robot.rest_posture (the task's: the scenario's start) against the regularisation alone:
+  // the same goal pose, reached with the posture nearer the rest, joint 3 (the elbow's
+  // self-motion) drifting less.
+  const auto task = config::loadTask<D>(test::sourcePath("config/tasks/suction_panda.yaml"));
+  ASSERT_TRUE(task->config.has_rest_posture);
+  auto free = config::loadTask<D>(test::sourcePath("config/tasks/suction_panda.yaml"));
+  free->config.has_rest_posture = false;
+  const VecJ q0 = scenarioStart();
+  const PandaRun with = run(*task, q0, task->object_pose, 12.0);
+  const PandaRun without = run(*free, q0, free->object_pose, 12.0);
+  expectGoal(with, "with the rest posture");
+  expectGoal(without, "without");
+  const VecJ rest = task->config.rest_posture;
+  std::printf("Panda B: |q_end - rest| %.3f rad with the rest posture, %.3f without; joint 3 %+.3f / %+.3f rad; goal %.3f / %.3f s\n",
+              (with.q_end - rest).norm(), (without.q_end - rest).norm(), with.q_end[2] - q0[2], without.q_end[2] - q0[2],
+              with.t, without.t);
+  EXPECT_LT((with.q_end - rest).norm(), (without.q_end - rest).norm() - 0.05);
+  EXPECT_LT(std::abs(with.q_end[2] - q0[2]), std::abs(without.q_end[2] - q0[2]));
+}
+
 #if RAMO_HAS_GRIPPER7
 TEST(ControllerPanda, ShippedGripperTaskReachesItsGoalFromTheScenarioStart) {
   const auto task = config::loadTask<Gripper7Dims>(test::sourcePath("config/tasks/gripper_panda.yaml"));

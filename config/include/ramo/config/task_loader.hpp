@@ -73,6 +73,7 @@ struct TaskDescription {
   std::string urdf, base_link, tip_link;  ///< urdf resolved relative to the task file
   Pose tool_offset;                       ///< task frame in the tip frame
   std::vector<double> joint_acceleration; ///< rad/s^2, one per joint or one for all
+  std::vector<double> rest_posture;       ///< robot.rest_posture, rad per joint (empty: none)
   int robot_line = 0;
   // model
   std::string model;                      ///< resolved path
@@ -256,6 +257,17 @@ template <class D>
   } else {
     count(d.robot_line, "robot.joint_acceleration entries", d.joint_acceleration.size(), D::kJoints, "Dims::kJoints");
     for (int j = 0; j < D::kJoints; ++j) c.joint_acceleration[j] = d.joint_acceleration[static_cast<std::size_t>(j)];
+  }
+  if (!d.rest_posture.empty()) {
+    count(d.robot_line, "robot.rest_posture entries", d.rest_posture.size(), D::kJoints, "Dims::kJoints");
+    c.has_rest_posture = true;
+    for (int j = 0; j < D::kJoints; ++j) {
+      c.rest_posture[j] = d.rest_posture[static_cast<std::size_t>(j)];
+      if (c.rest_posture[j] < t->chain.lower[j] || c.rest_posture[j] > t->chain.upper[j]) {
+        throw ConfigError(d.file, d.robot_line, "robot.rest_posture: joint " + std::to_string(j + 1) + " = " +
+                                                    std::to_string(c.rest_posture[j]) + " is outside its URDF limits");
+      }
+    }
   }
   // Model: K and M checked by loadMotionModel.
   loadMotionModel<D::kSamples, D::kLatent>(d.model, t->model);

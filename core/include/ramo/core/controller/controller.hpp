@@ -96,6 +96,12 @@ struct ConstraintGains {
   /// UR elbow's limits +-pi are its folded singularity, where first-order rows cannot unfold
   /// it (docs/controller.md "Joint limits").
   double k_limit = 2.0, w_limit = 100.0, limit_zone = 0.3, limit_margin = 0.1;
+  /// Rest posture (issue 18, with ControllerConfig::rest_posture): a soft row per joint,
+  /// qdot_j = k_rest (q_rest,j - q_j) limited to rest_speed, of weight w_rest. Three orders
+  /// of magnitude under the follow rows (w6), two over the regularisation: it decides the
+  /// redundant arm's self-motion, which mu ||qdot||^2 alone lets drift, and barely moves the
+  /// task (docs/controller.md "Rest posture").
+  double k_rest = 0.5, w_rest = 0.01, rest_speed = 0.3;
 };
 
 /// One proximity cell of the skin: a frame on a chain body whose +z axis is the sensing
@@ -129,6 +135,10 @@ struct ControllerConfig {
   /// held the wrist and the approach crawled). The spheres already cover the links with margin.
   double self_threshold = 0.005;
   VecJ joint_acceleration = VecJ::Constant(5.0);  ///< rad/s^2 (deceleration for stops and limits)
+  /// The posture the redundant arm keeps to where the task leaves it free (gains k_rest,
+  /// w_rest); off unless has_rest_posture.
+  bool has_rest_posture = false;
+  VecJ rest_posture = VecJ::Zero();  ///< rad (or m), URDF joint order
   double goal_position_tol = 1e-3;     ///< m, monitor "goal reached"
   double goal_orientation_tol = 0.01;  ///< rad
   /// Stall monitor, judged over windows of stall_timeout: stalled when s advanced by less

@@ -611,6 +611,16 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       logRow(RowFamily::kJointLimit, std::min(to_upper, to_lower), g.k_limit, row);
     }
   }
+  // Rest posture: the redundant arm's self-motion, which the task leaves free, goes towards
+  // it (without it, mu ||qdot||^2 let the Panda's joint 3 drift 0.3-0.6 rad per approach).
+  if (config_.has_rest_posture) {
+    for (int j = 0; j < kJ; ++j) {
+      row.setZero();
+      row[j] = 1.0;
+      const double v = std::clamp(g.k_rest * (config_.rest_posture[j] - in.q[j]), -g.rest_speed, g.rest_speed);
+      status(b.addSoftEquality(row, v, g.w_rest), out);
+    }
+  }
   // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max. The
   // bound is set once below, after the safety layer and the skin may have lowered s_hi.
   const double s_lo = std::max(-config_.profile.v_max, -s / dt);
