@@ -116,8 +116,8 @@ TEST(ControllerPanda, PerturbedStartsAndObjectPlacesReachTheGoal) {
 
 TEST(ControllerPanda, TheRestPostureTakesTheSelfMotion) {
   // robot.rest_posture (the task's: the scenario's start) against the regularisation alone:
-  // the same goal pose, reached with the posture nearer the rest, joint 3 (the elbow's
-  // self-motion) drifting less.
+  // the same goal in the same time (the row acts only along the joint direction the task
+  // leaves free), with less self-motion (joint 3, the elbow's) on the way.
   const auto task = config::loadTask<D>(test::sourcePath("config/tasks/suction_panda.yaml"));
   ASSERT_TRUE(task->config.has_rest_posture);
   auto free = config::loadTask<D>(test::sourcePath("config/tasks/suction_panda.yaml"));
@@ -127,12 +127,12 @@ TEST(ControllerPanda, TheRestPostureTakesTheSelfMotion) {
   const PandaRun without = run(*free, q0, free->object_pose, 12.0);
   expectGoal(with, "with the rest posture");
   expectGoal(without, "without");
-  const VecJ rest = task->config.rest_posture;
-  std::printf("Panda B: |q_end - rest| %.3f rad with the rest posture, %.3f without; joint 3 %+.3f / %+.3f rad; goal %.3f / %.3f s\n",
-              (with.q_end - rest).norm(), (without.q_end - rest).norm(), with.q_end[2] - q0[2], without.q_end[2] - q0[2],
-              with.t, without.t);
-  EXPECT_LT((with.q_end - rest).norm(), (without.q_end - rest).norm() - 0.05);
-  EXPECT_LT(std::abs(with.q_end[2] - q0[2]), std::abs(without.q_end[2] - q0[2]));
+  std::printf("Panda B: joint 3 %+.3f rad with the rest posture, %+.3f without; goal %.3f / %.3f s\n",
+              with.q_end[2] - q0[2], without.q_end[2] - q0[2], with.t, without.t);
+  EXPECT_NEAR(with.t, without.t, 0.01 * without.t);
+  EXPECT_LT(std::abs(with.q_end[2] - q0[2]), std::abs(without.q_end[2] - q0[2]) - 0.02);
+  // The row changes the command only along the free direction: it exists, and it acts.
+  EXPECT_NE(with.q_end, without.q_end);
 }
 
 #if RAMO_HAS_GRIPPER7

@@ -96,12 +96,13 @@ struct ConstraintGains {
   /// UR elbow's limits +-pi are its folded singularity, where first-order rows cannot unfold
   /// it (docs/controller.md "Joint limits").
   double k_limit = 2.0, w_limit = 100.0, limit_zone = 0.3, limit_margin = 0.1;
-  /// Rest posture (issue 18, with ControllerConfig::rest_posture): a soft row per joint,
-  /// qdot_j = k_rest (q_rest,j - q_j) limited to rest_speed, of weight w_rest. Three orders
-  /// of magnitude under the follow rows (w6), two over the regularisation: it decides the
-  /// redundant arm's self-motion, which mu ||qdot||^2 alone lets drift, and barely moves the
-  /// task (docs/controller.md "Rest posture").
-  double k_rest = 0.5, w_rest = 0.01, rest_speed = 0.3;
+  /// Rest posture (issue 18, with ControllerConfig::rest_posture; arms with more than six
+  /// joints): a soft row along each joint direction the task leaves free (the right singular
+  /// vectors of the tool Jacobian beyond the sixth), n.qdot = n.(k_rest (q_rest - q)) with
+  /// each joint's part limited to rest_speed, of weight w_rest: no task row sees these
+  /// directions, so the weight only has to beat the regularisation, which alone let the
+  /// self-motion drift (docs/controller.md "Rest posture").
+  double k_rest = 1.0, w_rest = 1.0, rest_speed = 0.3;
 };
 
 /// One proximity cell of the skin: a frame on a chain body whose +z axis is the sensing

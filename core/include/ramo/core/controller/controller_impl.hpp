@@ -611,16 +611,6 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
       logRow(RowFamily::kJointLimit, std::min(to_upper, to_lower), g.k_limit, row);
     }
   }
-  // Rest posture: the redundant arm's self-motion, which the task leaves free, goes towards
-  // it (without it, mu ||qdot||^2 let the Panda's joint 3 drift 0.3-0.6 rad per approach).
-  if (config_.has_rest_posture) {
-    for (int j = 0; j < kJ; ++j) {
-      row.setZero();
-      row[j] = 1.0;
-      const double v = std::clamp(g.k_rest * (config_.rest_posture[j] - in.q[j]), -g.rest_speed, g.rest_speed);
-      status(b.addSoftEquality(row, v, g.w_rest), out);
-    }
-  }
   // s stays in [0, 1]; it may run backwards (pushed back by an obstacle), at most v_max. The
   // bound is set once below, after the safety layer and the skin may have lowered s_hi.
   const double s_lo = std::max(-config_.profile.v_max, -s / dt);
@@ -730,6 +720,25 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   const double sigma = svd.singularValues()[i_min];
   const VecJ v_min = svd.matrixV().col(i_min);
   out.sigma_min = sigma;
+  // Rest posture (redundant arms): the self-motion, the joint directions beyond the six task
+  // singular vectors, which no task row sees, goes towards robot.rest_posture: one soft row
+  // n.qdot = n.(k_rest (q_rest - q)) per such direction n (the 7-joint arm: one). In all the
+  // joint directions instead, the rows fought the task: the Panda's B reached its goal 1.9 s
+  // later and, until the weight faded with s, 2.9 mm off.
+  if constexpr (kJ > 6) {
+    if (config_.has_rest_posture) {
+      VecJ v_rest;
+      for (int j = 0; j < kJ; ++j) {
+        v_rest[j] = std::clamp(g.k_rest * (config_.rest_posture[j] - in.q[j]), -g.rest_speed, g.rest_speed);
+      }
+      for (int c = 6; c < kJ; ++c) {
+        const VecJ n = svd.matrixV().col(c);
+        row.setZero();
+        row.template head<kJ>() = n.transpose();
+        status(b.addSoftEquality(row, n.dot(v_rest), g.w_rest), out);
+      }
+    }
+  }
   // Where sigma_min lies in the damping zone, 0..1 (1: outside it). The damping, the demand
   // off u_min and the orientation's yield all fade with it.
   const double r = std::min(1.0, sigma / g.damping_zone);
