@@ -16,10 +16,29 @@ endif()
 # these compiles only with sloppiness pch_defines,time_macros (set below when ccache is the
 # launcher). RAMO_TEST_PCH=OFF compiles the tests without it.
 option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, controller.hpp) across the tests" ON)
+
+# The test executables' own sources compile at RAMO_TEST_OPTIMIZE (-O1) in Release builds
+# (the release and aarch64 presets), not -O3 (issue 20). Only the files of ramo_add_test and
+# the PCH they share: the libraries they link (core, hal, firmware, sim, ...), the ramo and
+# ramo-firmware binaries the CLI tests run, the examples and the benchmarks keep
+# CMAKE_CXX_FLAGS_RELEASE (-O3), and NDEBUG stays as it is. The flag comes after the build
+# type's on the command line, so it wins; the PCH gets the same one (-Winvalid-pch).
+# Header code a test instantiates itself (Eigen, templates of core's headers) is at -O1 in
+# these executables, as in the asan preset. Measured (CPU s, user+sys, no ccache, clean build
+# dir): release preset, the 62 test objects and the PCH 426.8 -> 332.3 (all compiles of the
+# stage 976.2 -> 881.7; the largest: qp_test 21.9 -> 14.8, learn_test 18.6 -> 14.8,
+# firmware_test 17.0 -> 12.0, controller_test 11.0 -> 6.0, the PCH 16.2 -> 15.8: the front
+# end dominates); its ctest 126.2 -> 138.6 CPU s (121 pass). Empty: the build type's flags.
+set(RAMO_TEST_OPTIMIZE "-O1" CACHE STRING "Optimisation flag for the test sources in Release builds (empty = the build type's)")
+set(_ramo_test_opt "")
+if(RAMO_TEST_OPTIMIZE)
+  set(_ramo_test_opt "$<$<CONFIG:Release>:${RAMO_TEST_OPTIMIZE}>")
+endif()
 if(RAMO_TEST_PCH)
   add_library(ramo_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.cpp)
   target_link_libraries(ramo_test_pch PRIVATE ramo::core GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(ramo_test_pch PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(ramo_test_pch PRIVATE ${_ramo_test_opt})
   target_precompile_headers(ramo_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
                                                   <ramo/core/controller/controller.hpp>)
   set(_ramo_test_launcher "")
@@ -29,6 +48,21 @@ if(RAMO_TEST_PCH)
     set_target_properties(ramo_test_pch PROPERTIES CXX_COMPILER_LAUNCHER "${_ramo_test_launcher}")
   endif()
 endif()
+
+# Start the long tests first (issue 20): `ctest -j` starts the ready tests in descending COST,
+# and a clean clone has no Testing/Temporary/CTestCostData.txt, so without a COST every test
+# has 0 and runs in definition order. In the aarch64 preset test_firmware (182.5 s under qemu,
+# of 336 CPU-s for all 50 tests) started ~70 s in, with one core idle for the last ~77 s:
+# 259.4 s wall for the stage's ctest. The values are the seconds of the slowest preset
+# (aarch64 under qemu, asan for test_sim and test_campaign); only their order matters.
+set(_ramo_test_cost_test_firmware 180)
+set(_ramo_test_cost_test_property_qp 86)
+set(_ramo_test_cost_test_controller 85)
+set(_ramo_test_cost_test_sim 60)
+set(_ramo_test_cost_test_qp 50)
+set(_ramo_test_cost_test_alloc_adversarial 33)
+set(_ramo_test_cost_test_campaign 33)
+set(_ramo_test_cost_test_controller_adversarial 30)
 
 # ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [NO_PCH])
 # NO_PCH: compile without the shared PCH. GCC 12 at -O3 gives false -Wstringop-overflow /
@@ -44,6 +78,7 @@ function(ramo_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE ${_ramo_test_opt})
   if(RAMO_TEST_PCH AND NOT T_NO_PCH)
     # ramo::core for the PCH's include path (controller.hpp), also in tests that use none of it.
     target_link_libraries(${name} PRIVATE ramo::core)
@@ -54,6 +89,9 @@ function(ramo_add_test name)
     endif()
   endif()
   add_test(NAME ${name} COMMAND ${name})
+  if(DEFINED _ramo_test_cost_${name})
+    set_tests_properties(${name} PROPERTIES COST ${_ramo_test_cost_${name}})
+  endif()
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
     foreach(_label IN LISTS T_LABELS)
