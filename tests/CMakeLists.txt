@@ -49,21 +49,6 @@ if(RAMO_TEST_PCH)
   endif()
 endif()
 
-# Start the long tests first (issue 20): `ctest -j` starts the ready tests in descending COST,
-# and a clean clone has no Testing/Temporary/CTestCostData.txt, so without a COST every test
-# has 0 and runs in definition order. In the aarch64 preset test_firmware (182.5 s under qemu,
-# of 336 CPU-s for all 50 tests) started ~70 s in, with one core idle for the last ~77 s:
-# 259.4 s wall for the stage's ctest. The values are the seconds of the slowest preset
-# (aarch64 under qemu, asan for test_sim and test_campaign); only their order matters.
-set(_ramo_test_cost_test_firmware 180)
-set(_ramo_test_cost_test_property_qp 86)
-set(_ramo_test_cost_test_controller 85)
-set(_ramo_test_cost_test_sim 60)
-set(_ramo_test_cost_test_qp 50)
-set(_ramo_test_cost_test_alloc_adversarial 33)
-set(_ramo_test_cost_test_campaign 33)
-set(_ramo_test_cost_test_controller_adversarial 30)
-
 # ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [NO_PCH])
 # NO_PCH: compile without the shared PCH. GCC 12 at -O3 gives false -Wstringop-overflow /
 # -Warray-bounds errors inside libstdc++'s std::string::assign (tests/support/chains.hpp,
@@ -89,9 +74,6 @@ function(ramo_add_test name)
     endif()
   endif()
   add_test(NAME ${name} COMMAND ${name})
-  if(DEFINED _ramo_test_cost_${name})
-    set_tests_properties(${name} PROPERTIES COST ${_ramo_test_cost_${name}})
-  endif()
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
     foreach(_label IN LISTS T_LABELS)
