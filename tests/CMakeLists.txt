@@ -28,7 +28,11 @@ option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, control
 # dir): release preset, the 62 test objects and the PCH 426.8 -> 332.3 (all compiles of the
 # stage 976.2 -> 881.7; the largest: qp_test 21.9 -> 14.8, learn_test 18.6 -> 14.8,
 # firmware_test 17.0 -> 12.0, controller_test 11.0 -> 6.0, the PCH 16.2 -> 15.8: the front
-# end dominates); its ctest 126.2 -> 138.6 CPU s (121 pass). Empty: the build type's flags.
+# end dominates); aarch64 preset, 41 objects 316.9 -> 232.1 (stage 583.9 -> 499.1). The tests'
+# run time is the libraries': test_firmware 5.78 -> 5.68 CPU s, test_property_qp 5.07 -> 5.10
+# (x86-64, -O3 -> -O1 test object, two runs each); whole ctest, on a shared loaded machine:
+# release 126.2 -> 138.6 CPU s (121 pass), aarch64 under qemu 336.3 -> 367.6 (50 pass).
+# Empty: the build type's flags.
 set(RAMO_TEST_OPTIMIZE "-O1" CACHE STRING "Optimisation flag for the test sources in Release builds (empty = the build type's)")
 set(_ramo_test_opt "")
 if(RAMO_TEST_OPTIMIZE)
