@@ -16,10 +16,33 @@ endif()
 # these compiles only with sloppiness pch_defines,time_macros (set below when ccache is the
 # launcher). RAMO_TEST_PCH=OFF compiles the tests without it.
 option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, controller.hpp) across the tests" ON)
+
+# The test executables' own sources compile at RAMO_TEST_OPTIMIZE (-O1) in Release builds
+# (the release and aarch64 presets), not -O3 (issue 20). Only the files of ramo_add_test and
+# the PCH they share: the libraries they link (core, hal, firmware, sim, ...), the ramo and
+# ramo-firmware binaries the CLI tests run, the examples and the benchmarks keep
+# CMAKE_CXX_FLAGS_RELEASE (-O3), and NDEBUG stays as it is. The flag comes after the build
+# type's on the command line, so it wins; the PCH gets the same one (-Winvalid-pch).
+# Header code a test instantiates itself (Eigen, templates of core's headers) is at -O1 in
+# these executables, as in the asan preset. Measured (CPU s, user+sys, no ccache, clean build
+# dir): release preset, the 62 test objects and the PCH 426.8 -> 332.3 (all compiles of the
+# stage 976.2 -> 881.7; the largest: qp_test 21.9 -> 14.8, learn_test 18.6 -> 14.8,
+# firmware_test 17.0 -> 12.0, controller_test 11.0 -> 6.0, the PCH 16.2 -> 15.8: the front
+# end dominates); aarch64 preset, 41 objects 316.9 -> 232.1 (stage 583.9 -> 499.1). The tests'
+# run time is the libraries': test_firmware 5.78 -> 5.68 CPU s, test_property_qp 5.07 -> 5.10
+# (x86-64, -O3 -> -O1 test object, two runs each); whole ctest, on a shared loaded machine:
+# release 126.2 -> 138.6 CPU s (121 pass), aarch64 under qemu 336.3 -> 367.6 (50 pass).
+# Empty: the build type's flags.
+set(RAMO_TEST_OPTIMIZE "-O1" CACHE STRING "Optimisation flag for the test sources in Release builds (empty = the build type's)")
+set(_ramo_test_opt "")
+if(RAMO_TEST_OPTIMIZE)
+  set(_ramo_test_opt "$<$<CONFIG:Release>:${RAMO_TEST_OPTIMIZE}>")
+endif()
 if(RAMO_TEST_PCH)
   add_library(ramo_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.cpp)
   target_link_libraries(ramo_test_pch PRIVATE ramo::core GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(ramo_test_pch PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(ramo_test_pch PRIVATE ${_ramo_test_opt})
   target_precompile_headers(ramo_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
                                                   <ramo/core/controller/controller.hpp>)
   set(_ramo_test_launcher "")
@@ -44,6 +67,7 @@ function(ramo_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options)
   target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE ${_ramo_test_opt})
   if(RAMO_TEST_PCH AND NOT T_NO_PCH)
     # ramo::core for the PCH's include path (controller.hpp), also in tests that use none of it.
     target_link_libraries(${name} PRIVATE ramo::core)
