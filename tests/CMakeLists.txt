@@ -32,8 +32,13 @@ option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, control
 # run time is the libraries': test_firmware 5.78 -> 5.68 CPU s, test_property_qp 5.07 -> 5.10
 # (x86-64, -O3 -> -O1 test object, two runs each); whole ctest, on a shared loaded machine:
 # release 126.2 -> 138.6 CPU s (121 pass), aarch64 under qemu 336.3 -> 367.6 (50 pass).
-# Empty: the build type's flags.
-set(RAMO_TEST_OPTIMIZE "-O1" CACHE STRING "Optimisation flag for the test sources in Release builds (empty = the build type's)")
+# Empty: the build type's flags. OFF BY DEFAULT for now: at -O1 GCC 12 reports its bogus
+# -Warray-bounds (the memcpy of `std::string(RAMO_SOURCE_DIR) + "/" + rel`, see
+# test::sourcePath) in test sources that build at -O3, and which ones depends on the checkout
+# path's length: a clean clone at /work/ci/tmp.64A7fmDGGc/ramo failed in campaign_test.cpp:17.
+# About 15 test files still build paths that way; once they use test::sourcePath, -O1 can be
+# the default (measured gain above).
+set(RAMO_TEST_OPTIMIZE "" CACHE STRING "Optimisation flag for the test sources in Release builds, e.g. -O1 (empty = the build type's)")
 set(_ramo_test_opt "")
 if(RAMO_TEST_OPTIMIZE)
   set(_ramo_test_opt "$<$<CONFIG:Release>:${RAMO_TEST_OPTIMIZE}>")
