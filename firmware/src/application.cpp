@@ -305,12 +305,6 @@ std::uint64_t Application<D>::run(Clock& clock, std::uint64_t max_cycles, CycleH
   return n;
 }
 
-template class Application<SuctionDims>;
-template class Application<GripperDims>;
-#if RAMO_HAS_SUCTION7  // the 7-joint deployment, where ramo::core compiles it (core/CMakeLists.txt)
-template class Application<Suction7Dims>;
-#endif
-#if RAMO_HAS_GRIPPER7
 template <class D>
 void Application<D>::makeSelfFilter() {
   const config::SelfFilterDescription& f = task_->description.self_filter;
@@ -342,6 +336,12 @@ void Application<D>::makeSelfFilter() {
   perception_->setFilter(self_filter_.get());
 }
 
+template class Application<SuctionDims>;
+template class Application<GripperDims>;
+#if RAMO_HAS_SUCTION7  // the 7-joint deployment, where ramo::core compiles it (core/CMakeLists.txt)
+template class Application<Suction7Dims>;
+#endif
+#if RAMO_HAS_GRIPPER7
 template class Application<Gripper7Dims>;
 #endif
 
