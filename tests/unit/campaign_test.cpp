@@ -182,6 +182,54 @@ TEST(CampaignDraws, CrossingSolidPassesTheNominalPointAtTheDrawnTime) {
   }
 }
 
+TEST(CampaignDraws, CrossingSolidsAppearClearOfTheArmAndMissItsMountAndShoulder) {
+  const Campaign c = loadCampaign(src("config/campaigns/A_crossing.yaml"));
+  // A path from near the mount outwards, and an arm: the J1 column (0, 0, 0)-(0, 0, 0.4),
+  // a shoulder housing along the J2 axis (y) at z 0.4, and a link out to the tool.
+  NominalPath n;
+  n.axis_dir = {Vec3::UnitZ(), Vec3::UnitY()};
+  n.axis_origin = {Vec3::Zero(), Vec3(0.0, 0.0, 0.4)};
+  n.capsule_radius = {0.06, 0.07, 0.05};
+  n.capsule_link = {"shoulder", "shoulder", "arm"};
+  n.tool_radius = {0.04};
+  for (int i = 0; i <= 100; ++i) {
+    const Vec3 p(0.25 + 0.005 * i, 0.0, 0.3);
+    n.t.push_back(0.1 * i);
+    n.p.push_back(p);
+    n.arc.push_back(0.005 * i);
+    n.arm.push_back({{Vec3::Zero(), Vec3(0, 0, 0.4)}, {Vec3(0, -0.1, 0.4), Vec3(0, 0.1, 0.4)}, {Vec3(0, 0.1, 0.4), p}});
+    n.tool.push_back({p});
+  }
+  const double clear = 0.1;
+  int redrawn = 0;
+  for (int run = 0; run < 50; ++run) {
+    std::vector<DrawnValue> drawn;
+    const Scenario s = drawRun(c, run, n, drawn);
+    ASSERT_EQ(s.obstacles.size(), 1u);
+    const MovingSolid& m = s.obstacles[0];
+    const double bound = m.shape.kind == ShapeKind::kBox ? 0.5 * std::sqrt(3.0) * m.shape.size.x() : m.shape.size.x();
+    double attempts = 0;
+    for (const DrawnValue& d : drawn) {
+      if (d.name == "crossing.attempts") attempts = d.number;
+    }
+    ASSERT_GE(attempts, 1.0);
+    if (attempts > 1) ++redrawn;
+    if (attempts >= 32) continue;  // none clear: the best kept (not reached on this arm)
+    const Vec3 a = m.path.front().position, b = m.path.back().position;
+    for (double f = 0.0; f <= 1.0; f += 0.01) {
+      const Vec3 x = a + f * (b - a);
+      EXPECT_GE(segmentDistance(x, Vec3(0, 0, -1), Vec3(0, 0, 0.4)) - 0.06 - bound, clear - 1e-6) << "run " << run << " mount";
+      EXPECT_GE(segmentDistance(x, Vec3(0, -0.17, 0.4), Vec3(0, 0.17, 0.4)) - 0.07 - bound, clear - 0.02) << "run " << run << " shoulder";
+    }
+    const std::size_t k = n.sampleAt(m.visible_from);
+    for (std::size_t j = 0; j < n.arm[k].size(); ++j) {
+      EXPECT_GE(segmentDistance(a, n.arm[k][j].first, n.arm[k][j].second) - n.capsule_radius[j] - bound, clear - 1e-6)
+          << "run " << run << " appears at the arm";
+    }
+  }
+  EXPECT_GT(redrawn, 5);  // the path starts 0.25 m from the mount: many headings aim at it
+}
+
 TEST(CampaignRun, SummariesAreByteIdenticalForAnyJobCount) {
   const std::string path = writeCampaign("jobs",
                                          "base: ../scenarios/A0_gripper_cylinder.yaml\nruns: 3\nseed: 9\nduration: 4.0\n"

@@ -130,7 +130,7 @@ class CampaignLoader {
     constexpr double kPi = config::kPi;
     if (const YAML::Node n = v["crossing"]) {
       const std::string w = "vary.crossing";
-      r_.allowKeys(n, {"shape", "size", "speed", "along", "heading", "time", "offset", "height", "travel"}, w);
+      r_.allowKeys(n, {"shape", "size", "speed", "along", "heading", "time", "offset", "height", "travel", "clear"}, w);
       CrossingSpec s;
       s.shape = draw(n, "shape", w, 0.0);
       names(s.shape, n, "shape", w, {"sphere", "box"});
@@ -150,6 +150,8 @@ class CampaignLoader {
       within(s.height, n, "height", w, -2.0, 2.0, "m");
       s.travel = draw(n, "travel", w, 0.8);
       within(s.travel, n, "travel", w, 0.05, 10.0, "m");
+      s.clear = draw(n, "clear", w, 0.1);
+      within(s.clear, n, "clear", w, 0.0, 1.0, "m");
       c.crossing = s;
     }
     if (const YAML::Node n = v["object"]) {
@@ -356,6 +358,11 @@ Campaign loadCampaign(const std::string& path) {
   return CampaignLoader(path).load();
 }
 
+std::size_t NominalPath::sampleAt(double time) const {
+  const auto it = std::upper_bound(t.begin(), t.end(), time);
+  return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
+}
+
 void NominalPath::at(double fraction, Vec3& point, double& time) const {
   if (p.empty()) {
     point = Vec3::Zero();
@@ -383,7 +390,7 @@ NominalPath nominalPath(const Campaign& c) {
   s.faults.clear();
   s.object_moves.clear();
   SimOptions o;
-  o.record_arm_path = c.reach.has_value();
+  o.record_arm_path = c.reach.has_value() || c.crossing.has_value();
   const SimResult r = runScenario(s, o);
   NominalPath n;
   n.t = r.tool_path_t;
@@ -391,6 +398,10 @@ NominalPath nominalPath(const Campaign& c) {
   n.arm = r.arm_path;
   n.capsule_link = r.arm_capsule_link;
   n.capsule_radius = r.arm_capsule_radius;
+  n.tool = r.tool_sphere_path;
+  n.tool_radius = r.tool_sphere_radius;
+  n.axis_origin = r.axis_origin;
+  n.axis_dir = r.axis_dir;
   n.time_to_goal_s = r.time_to_goal_s;
   double acc = 0.0;
   for (std::size_t i = 0; i < n.p.size(); ++i) {
@@ -424,9 +435,7 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
   const double distance = d.number(x.distance, "reach.distance");
   const double radius = d.number(x.radius, "reach.radius");
   // The nominal sample nearest `when` (the run's own time if it ended earlier).
-  std::size_t k = 0;
-  while (k + 1 < nominal.t.size() && nominal.t[k + 1] <= when) ++k;
-  const auto& segs = nominal.arm[std::min(k, nominal.arm.size() - 1)];
+  const auto& segs = nominal.arm[std::min(nominal.sampleAt(when), nominal.arm.size() - 1)];
   // The point `along` the link's capsules laid end to end, and that capsule's axis and radius.
   double total = 0.0;
   for (std::size_t i : caps) total += (segs[i].second - segs[i].first).norm();
@@ -453,16 +462,9 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
     double g = 1e9;
     const auto& sg = nominal.arm[std::min(sample, nominal.arm.size() - 1)];
     for (std::size_t j = 0; j < sg.size(); ++j) {
-      const Vec3 ab = sg[j].second - sg[j].first;
-      const double tt = std::clamp((p - sg[j].first).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-      g = std::min(g, (p - (sg[j].first + tt * ab)).norm() - nominal.capsule_radius[j] - radius);
+      g = std::min(g, segmentDistance(p, sg[j].first, sg[j].second) - nominal.capsule_radius[j] - radius);
     }
     return g;
-  };
-  const auto sampleAt = [&](double t) {
-    std::size_t i = 0;
-    while (i + 1 < nominal.t.size() && nominal.t[i + 1] <= t) ++i;
-    return i;
   };
   double h_heading = heading, h_elevation = elevation;
   Vec3 stop_at, start;
@@ -478,7 +480,7 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
     double worst = 1e9;
     for (double t = t0; t <= when + hold + travel; t += 0.05) {
       const double w = t < when ? (when - t) / std::max(1e-9, when - t0) : t <= when + hold ? 0.0 : (t - when - hold) / travel;
-      worst = std::min(worst, capsuleGap(at_stop + w * (at_start - at_stop), sampleAt(t)) - stop);
+      worst = std::min(worst, capsuleGap(at_stop + w * (at_start - at_stop), nominal.sampleAt(t)) - stop);
     }
     if (worst > best) {  // none clear after 32: the least obstructed (the run's hand.keep_off still holds)
       best = worst;
@@ -509,6 +511,120 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
   // the bin move the arm's path by centimetres): never nearer than `stop` to any link.
   h.keep_off = stop;
   s.hand = h;
+}
+
+/// A part of the arm that cannot get out of a solid's way: the stretch of a joint axis (the
+/// first or the second) that the nominal arm's capsules cover at the start, as a capsule.
+/// No joint moves a point of the first axis (the J1 column; continued 1 m down: the mount under
+/// the base); only the first turns a point of the second about itself (the shoulder housing),
+/// so neither can move away from a solid that comes at it other than sideways.
+/// radius 0: no capsule covers the axis.
+struct FixedPart {
+  Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
+  double radius = 0.0;
+};
+
+FixedPart fixedPart(const NominalPath& n, std::size_t axis) {
+  FixedPart m;
+  if (n.arm.empty()) return m;
+  const Vec3 o = n.axis_origin[axis], u = n.axis_dir[axis].normalized();
+  double lo = 1e9, hi = -1e9;
+  for (std::size_t j = 0; j < n.arm[0].size(); ++j) {
+    for (double a = -2.0; a <= 2.0; a += 0.005) {
+      if (segmentDistance(o + a * u, n.arm[0][j].first, n.arm[0][j].second) > n.capsule_radius[j]) continue;
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+      m.radius = std::max(m.radius, n.capsule_radius[j]);
+    }
+  }
+  if (m.radius > 0.0) {
+    m.bottom = o + (lo - (axis == 0 ? 1.0 : 0.0)) * u;
+    m.top = o + hi * u;
+  }
+  return m;
+}
+
+/// vary.crossing: a solid on a straight horizontal line through a point of the nominal tool
+/// path. Something that walks past a robot comes from somewhere: a heading whose solid would
+/// appear nearer than `clear` to the nominal arm or tool (within the first 0.3 s it is there:
+/// a cloud frame or two) or whose line passes nearer than `clear` to the mount or the shoulder
+/// (FixedPart: no joint can move them out of its way) is drawn again, up to 32 times, else the
+/// best of them is kept. Measured before the rule (200 runs each): of A_panda_crossing's 8 arm contacts, 6
+/// solids appeared inside a link and 2 drove along the approach axis into the shoulder.
+void crossingSolid(const CrossingSpec& x, const NominalPath& nominal, Drawer& d, Scenario& s, std::vector<DrawnValue>& drawn) {
+  MovingSolid m;
+  m.name = "crossing";
+  const std::string shape = d.text(x.shape, "crossing.shape", "sphere");
+  const double size = d.number(x.size, "crossing.size");
+  const double speed = std::max(1e-3, d.number(x.speed, "crossing.speed"));
+  const double along = d.number(x.along, "crossing.along");
+  double heading = d.number(x.heading, "crossing.heading");
+  const double when = d.number(x.time, "crossing.time");
+  const double offset = d.number(x.offset, "crossing.offset");
+  const double height = d.number(x.height, "crossing.height");
+  const double travel = d.number(x.travel, "crossing.travel");
+  const double clear = d.number(x.clear, "crossing.clear");
+  Vec3 on_path;
+  double nominal_t = 0.0;
+  nominal.at(along, on_path, nominal_t);
+  const double bound = shape == "box" ? std::sqrt(3.0) * size : size;  // the solid's bounding sphere
+  const double half = 0.5 * travel / speed;
+  const double t0 = std::max(0.0, when - half), t1 = when + half;
+  const std::array<FixedPart, 2> fixed{fixedPart(nominal, 0), fixedPart(nominal, 1)};
+  Vec3 p0, p1;
+  // How far beyond `clear` the heading's solid stays from the mount column and, on appearing,
+  // from the arm and the tool (< 0: nearer).
+  const auto margin = [&](double h, Vec3& a, Vec3& b) {
+    const Vec3 dir(std::cos(h), std::sin(h), 0.0), side(-dir.y(), dir.x(), 0.0);
+    const Vec3 point = on_path + offset * side + Vec3(0.0, 0.0, height);
+    a = point - dir * speed * (when - t0);
+    b = point + dir * speed * (t1 - when);
+    double worst = 1e9;
+    for (const FixedPart& part : fixed) {
+      for (double f = 0.0; f <= 1.0 && part.radius > 0.0; f += 0.01) {
+        worst = std::min(worst, segmentDistance(a + f * (b - a), part.bottom, part.top) - part.radius);
+      }
+    }
+    for (double t = t0; t <= t0 + 0.3 && !nominal.arm.empty(); t += 0.05) {
+      const Vec3 c = a + dir * speed * (t - t0);
+      const std::size_t k = std::min(nominal.sampleAt(t), nominal.arm.size() - 1);
+      for (std::size_t j = 0; j < nominal.arm[k].size(); ++j) {
+        worst = std::min(worst, segmentDistance(c, nominal.arm[k][j].first, nominal.arm[k][j].second) - nominal.capsule_radius[j]);
+      }
+      for (std::size_t j = 0; j < nominal.tool[k].size(); ++j) worst = std::min(worst, (c - nominal.tool[k][j]).norm() - nominal.tool_radius[j]);
+    }
+    return worst - bound - clear;
+  };
+  double best = margin(heading, p0, p1);
+  int attempts = 1;
+  while (attempts < 32 && best < 0.0 && x.heading.kind == Draw::Kind::kUniform) {
+    ++attempts;
+    const double h = x.heading.lo + (x.heading.hi - x.heading.lo) * d.uniform();
+    Vec3 a, b;
+    const double g = margin(h, a, b);
+    if (g > best) {
+      best = g;
+      heading = h;
+      p0 = a;
+      p1 = b;
+    }
+  }
+  for (DrawnValue& v : drawn) {
+    if (v.name == "crossing.heading") v.number = heading;
+  }
+  drawn.push_back({"crossing.attempts", static_cast<double>(attempts), ""});
+  if (shape == "box") {
+    m.shape = {ShapeKind::kBox, Vec3::Constant(2.0 * size)};
+    m.R = yawRotation(heading);
+  } else {
+    m.shape = {ShapeKind::kSphere, Vec3(size, 0.0, 0.0)};
+  }
+  m.path.push_back({t0, p0});
+  m.path.push_back({t1, p1});
+  m.visible_from = t0;
+  m.visible_to = t1;
+  s.obstacles.clear();
+  s.obstacles.push_back(std::move(m));
 }
 
 }  // namespace
@@ -585,40 +701,7 @@ Scenario drawRun(const Campaign& c, int index, const NominalPath& nominal, std::
       if (m.name == ps.name) path(ps, m, ps.name + ".");
     }
   }
-  if (c.crossing) {
-    const CrossingSpec& x = *c.crossing;
-    MovingSolid m;
-    m.name = "crossing";
-    const std::string shape = d.text(x.shape, "crossing.shape", "sphere");
-    const double size = d.number(x.size, "crossing.size");
-    const double speed = std::max(1e-3, d.number(x.speed, "crossing.speed"));
-    const double along = d.number(x.along, "crossing.along");
-    const double heading = d.number(x.heading, "crossing.heading");
-    const double when = d.number(x.time, "crossing.time");
-    const double offset = d.number(x.offset, "crossing.offset");
-    const double height = d.number(x.height, "crossing.height");
-    const double travel = d.number(x.travel, "crossing.travel");
-    Vec3 point;
-    double nominal_t = 0.0;
-    nominal.at(along, point, nominal_t);
-    const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
-    const Vec3 side(-dir.y(), dir.x(), 0.0);
-    point += offset * side + Vec3(0.0, 0.0, height);
-    if (shape == "box") {
-      m.shape = {ShapeKind::kBox, Vec3::Constant(2.0 * size)};
-      m.R = yawRotation(heading);
-    } else {
-      m.shape = {ShapeKind::kSphere, Vec3(size, 0.0, 0.0)};
-    }
-    const double half = 0.5 * travel / speed;
-    const double t0 = std::max(0.0, when - half), t1 = when + half;
-    m.path.push_back({t0, point - dir * speed * (when - t0)});
-    m.path.push_back({t1, point + dir * speed * (t1 - when)});
-    m.visible_from = t0;
-    m.visible_to = t1;
-    s.obstacles.clear();
-    s.obstacles.push_back(std::move(m));
-  }
+  if (c.crossing) crossingSolid(*c.crossing, nominal, d, s, drawn);
   if (c.reach) reachHand(c, *c.reach, nominal, d, s, drawn);
   if (c.fault) {
     const FaultSpec& f = *c.fault;

@@ -117,6 +117,12 @@ double sampledArea(const Shape& s) {
   return 0.0;
 }
 
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
 double capsuleArea(double length, double r) { return 2.0 * kPiD * r * length + 4.0 * kPiD * r * r; }
 
 void sampleCapsule(const Vec3& a, const Vec3& b, double r, double density, double sigma, SensorRng& rng,

@@ -530,9 +530,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
         double gap = kInf;
         for (const ArmCapsule& cap : arm.capsules) {
           const Pose& body = kin.body[static_cast<std::size_t>(cap.body)];
-          const Vec3 a = body * cap.a, ab = body * cap.b - a;
-          const double tt = std::clamp((want - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-          gap = std::min(gap, (want - (a + tt * ab)).norm() - cap.radius);
+          gap = std::min(gap, segmentDistance(want, body * cap.a, body * cap.b) - cap.radius);
         }
         for (int i = 0; i < cfg.tool_hull.count; ++i) {
           const auto& sp = cfg.tool_hull.spheres[static_cast<std::size_t>(i)];
@@ -637,6 +635,15 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
           segs.emplace_back(body * cap.a, body * cap.b);
         }
         res.arm_path.push_back(std::move(segs));
+        std::vector<Vec3> tool;
+        for (int i = 0; i < cfg.tool_hull.count; ++i) tool.push_back(kin.tool * cfg.tool_hull.spheres[static_cast<std::size_t>(i)].centre);
+        res.tool_sphere_path.push_back(std::move(tool));
+        if (res.arm_path.size() == 1) {
+          for (std::size_t j = 0; j < 2; ++j) {
+            res.axis_origin[j] = kin.origin_world[j];
+            res.axis_dir[j] = kin.axis_world[j];
+          }
+        }
       }
     }
     if (st == firmware::SupervisorState::kDone && done_at < 0) done_at = k;
@@ -873,6 +880,7 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
       res.arm_capsule_link.push_back(cap.link);
       res.arm_capsule_radius.push_back(cap.radius);
     }
+    for (int i = 0; i < cfg.tool_hull.count; ++i) res.tool_sphere_radius.push_back(cfg.tool_hull.spheres[static_cast<std::size_t>(i)].radius);
   }
   const Expected& ex = sc.expected;
   checkExpectations(ex, app.state() == firmware::SupervisorState::kStopped && app.faults() != 0u, fault_text, res);

@@ -5,6 +5,7 @@
 /// to the controller is judged and how an integrator validates a cell before the robot
 /// moves. Host-side code: allocates, throws config::ConfigError(file, line, what).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,7 +34,7 @@ struct DrawnValue {
 
 /// `vary.crossing`: one solid that crosses the nominal path (replaces the base's obstacles).
 struct CrossingSpec {
-  Draw shape, size, speed, along, heading, time, offset, height, travel;
+  Draw shape, size, speed, along, heading, time, offset, height, travel, clear;
 };
 /// `vary.object`: the object's start pose shifted (x, y, z in m, yaw in rad).
 struct ObjectShiftSpec {
@@ -110,9 +111,14 @@ struct NominalPath {
   std::vector<std::string> capsule_link;
   std::vector<double> capsule_radius;
   std::vector<std::vector<std::pair<Vec3, Vec3>>> arm;  ///< [sample][capsule] segment ends, world
+  std::vector<std::vector<Vec3>> tool;                  ///< [sample][sphere] the tool hull's centres, world
+  std::vector<double> tool_radius;
+  std::array<Vec3, 2> axis_origin{Vec3::Zero(), Vec3::Zero()}, axis_dir{Vec3::UnitZ(), Vec3::UnitZ()};  ///< joints 1, 2, world
   [[nodiscard]] double length() const { return arc.empty() ? 0.0 : arc.back(); }
   /// Point at a fraction of the length (clamped to [0, 1]) and the time the nominal run was there.
   void at(double fraction, Vec3& point, double& time) const;
+  /// The last arm/tool sample at or before `time` (the first one before it starts).
+  [[nodiscard]] std::size_t sampleAt(double time) const;
 };
 [[nodiscard]] NominalPath nominalPath(const Campaign& c);
 

@@ -63,6 +63,8 @@ struct PlacedSolid {
 /// The object's true pose at `t` given its start pose and scripted moves.
 [[nodiscard]] Pose objectPoseAt(const Pose& start, const std::vector<ObjectMove>& moves, double t);
 
+/// Distance from a point to the segment a-b (a capsule's axis: subtract its radius).
+[[nodiscard]] double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b);
 /// Signed distance from a point to a solid's surface (m, < 0 inside).
 [[nodiscard]] double signedDistance(const PlacedSolid& s, const Vec3& p);
 /// The closest point of a solid's surface to `p` (for an outside `p`; inside: `p` itself).
