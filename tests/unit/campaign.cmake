@@ -7,17 +7,12 @@ if(RAMO_BUILD_TOOLS)
   set_tests_properties(test_campaign PROPERTIES TIMEOUT 600)
   if(NOT RAMO_SANITIZED AND NOT RAMO_ALLOC_CHECK)
     # 20 runs cannot resolve the files' 200-run thresholds (one run is 5 %): the smoke runs
-    # allow one miss in 20 (-> 0.9 met) and keep "no contact" at the file's value where it is
-    # 100 %, else one in 20. The 200-run figures are the acceptance (closing notes).
+    # allow one miss in 20 (-> 0.9 met) and keep "no contact" at the file's value (0.99 of 20:
+    # none). The 200-run figures are the acceptance (closing notes).
     foreach(_c A_crossing B_bin_shifted B_reach_any_link C_object_moves D_blocker_leaves E_faults)
-      if(_c STREQUAL "A_crossing")
-        set(_thr --threshold expected_met=0.85 --threshold contact_free=0.95)
-      else()
-        set(_thr --threshold expected_met=0.9)
-      endif()
       add_test(NAME campaign_${_c}
-               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/${_c}.yaml --runs 20 --jobs 2 --quiet ${_thr}
-                       --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/${_c})
+               COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/${_c}.yaml --runs 20 --jobs 2 --quiet
+                       --threshold expected_met=0.9 --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/${_c})
       set_tests_properties(campaign_${_c} PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endforeach()
     # The Panda's B (Suction7Dims) and A (Gripper7Dims, docs/panda.md), where ramo::core
@@ -26,7 +21,7 @@ if(RAMO_BUILD_TOOLS)
     if(RAMO_CONTROLLER_GRIPPER7)
       add_test(NAME campaign_A_panda_crossing
                COMMAND ramo campaign ${PROJECT_SOURCE_DIR}/config/campaigns/A_panda_crossing.yaml --runs 20 --jobs 2
-                       --quiet --threshold expected_met=0.85 --threshold contact_free=0.95
+                       --quiet --threshold expected_met=0.9
                        --out ${CMAKE_CURRENT_BINARY_DIR}/campaign_out/A_panda_crossing)
       set_tests_properties(campaign_A_panda_crossing PROPERTIES LABELS "unit;sim;campaign" TIMEOUT 900)
     endif()
