@@ -17,6 +17,17 @@ endif()
 # launcher). RAMO_TEST_PCH=OFF compiles the tests without it.
 option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, controller.hpp) across the tests" ON)
 
+# test::sourcePath (tests/support/source_path.hpp): the only test file compiled with the
+# checkout's path, RAMO_SOURCE_DIR. The tests, benchmarks and recording tools link it and never
+# see the path themselves: GCC 12's bogus -Warray-bounds on `std::string(RAMO_SOURCE_DIR) + "/"
+# + rel` depends on the literal's length (the checkout path) and the optimisation level, so a
+# test that builds its own path can fail in one clone and pass in another. A test that uses
+# RAMO_SOURCE_DIR does not compile (it is not defined for them).
+add_library(ramo_test_source_path STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/source_path.cpp)
+target_compile_definitions(ramo_test_source_path PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(ramo_test_source_path PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ramo_test_source_path PRIVATE ramo::options)
+
 # The test executables' own sources compile at RAMO_TEST_OPTIMIZE (-O1) in Release builds
 # (the release and aarch64 presets), not -O3 (issue 20). Only the files of ramo_add_test and
 # the PCH they share: the libraries they link (core, hal, firmware, sim, ...), the ramo and
@@ -32,12 +43,12 @@ option(RAMO_TEST_PCH "Share one precompiled header (gtest, gmock, Eigen, control
 # run time is the libraries': test_firmware 5.78 -> 5.68 CPU s, test_property_qp 5.07 -> 5.10
 # (x86-64, -O3 -> -O1 test object, two runs each); whole ctest, on a shared loaded machine:
 # release 126.2 -> 138.6 CPU s (121 pass), aarch64 under qemu 336.3 -> 367.6 (50 pass).
-# Empty: the build type's flags. OFF BY DEFAULT for now: at -O1 GCC 12 reports its bogus
-# -Warray-bounds (the memcpy of `std::string(RAMO_SOURCE_DIR) + "/" + rel`, see
-# test::sourcePath) in test sources that build at -O3, and which ones depends on the checkout
-# path's length: a clean clone at /work/ci/tmp.64A7fmDGGc/ramo failed in campaign_test.cpp:17.
-# About 15 test files still build paths that way; once they use test::sourcePath, -O1 can be
-# the default (measured gain above).
+# Empty: the build type's flags. The release and aarch64 presets set -O1 (CMakePresets.json).
+# It was off by default until the tests stopped building the checkout path themselves: at -O1
+# GCC 12 reported its bogus -Warray-bounds on `std::string(RAMO_SOURCE_DIR) + "/" + rel`, and
+# which test files depended on the checkout path's length (a clean clone at
+# /work/ci/tmp.64A7fmDGGc/ramo failed in campaign_test.cpp:17); now only
+# ramo_test_source_path sees the path (test::sourcePath, above).
 set(RAMO_TEST_OPTIMIZE "" CACHE STRING "Optimisation flag for the test sources in Release builds, e.g. -O1 (empty = the build type's)")
 set(_ramo_test_opt "")
 if(RAMO_TEST_OPTIMIZE)
@@ -46,7 +57,6 @@ endif()
 if(RAMO_TEST_PCH)
   add_library(ramo_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.cpp)
   target_link_libraries(ramo_test_pch PRIVATE ramo::core GTest::gtest_main GTest::gmock ramo::options)
-  target_compile_definitions(ramo_test_pch PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(ramo_test_pch PRIVATE ${_ramo_test_opt})
   target_precompile_headers(ramo_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
                                                   <ramo/core/controller/controller.hpp>)
@@ -70,8 +80,7 @@ endif()
 function(ramo_add_test name)
   cmake_parse_arguments(T "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options)
-  target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock ramo::options ramo_test_source_path)
   target_compile_options(${name} PRIVATE ${_ramo_test_opt})
   if(RAMO_TEST_PCH AND NOT T_NO_PCH)
     # ramo::core for the PCH's include path (controller.hpp), also in tests that use none of it.

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/source_path.hpp"
 #include "alloc_guard.hpp"
 #include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/scenario.hpp"
@@ -32,7 +33,7 @@ std::int64_t steadyNs() {
 std::string recordScenarioB() {
   const fs::path dir = fs::temp_directory_path() / ("ramo_alloc_session_replay_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  sim::Scenario sc = sim::loadScenario(std::string(RAMO_SOURCE_DIR) + "/config/scenarios/B_suction_bin.yaml");
+  sim::Scenario sc = sim::loadScenario(test::sourcePath("config/scenarios/B_suction_bin.yaml"));
   sc.cloud.rate_hz = 5.0;
   sc.duration_s = 16.0;  // at 5 Hz the link hull's last centimetres over the bin's rim take longer
   sim::SimOptions o;

@@ -13,8 +13,7 @@ function(ramo_add_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} EXCLUDE_FROM_ALL ${B_SOURCES})
   add_dependencies(ramo_benchmarks ${name})
-  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark ramo::options)
-  target_compile_definitions(${name} PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark ramo::options ramo_test_source_path)
 endfunction()
 
 foreach(_f collision controller controller_adversarial foundation hal manifold qp trajectory)  # the fragments (*.cmake), listed

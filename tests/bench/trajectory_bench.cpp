@@ -13,6 +13,7 @@
 #include <fstream>
 #include <random>
 
+#include "../support/source_path.hpp"
 #include "ramo/config/model_loader.hpp"
 #include "ramo/core/trajectory/trajectory.hpp"
 #include "ramo/learn/ppca.hpp"
@@ -28,7 +29,7 @@ struct Fixture {
   OrientationProfile op;
   Eigen::Matrix<double, 14, 1> chi;
   Fixture() {
-    config::loadMotionModel(std::string(RAMO_SOURCE_DIR) + "/config/models/bin.yaml", model);
+    config::loadMotionModel(test::sourcePath("config/models/bin.yaml"), model);
     op.setStart(so3::rotX(M_PI));
     op.setTarget(so3::rotZ(0.3) * so3::rotX(M_PI));
     chi << 0.3, -0.2, 0.1, 0.05, 0.01, 0.02, -0.01, 0.0, 0.03, -0.02, 0.01, 0.0, 0.02, 0.01;

@@ -4,9 +4,8 @@
 # Not part of `all` (no test runs it): `cmake --build build/release --target ramo_record_firmware_session`.
 if(TARGET ramo_firmware AND NOT CMAKE_CROSSCOMPILING)
   add_executable(ramo_record_firmware_session EXCLUDE_FROM_ALL ${CMAKE_CURRENT_LIST_DIR}/record_firmware_session.cpp)
-  target_link_libraries(ramo_record_firmware_session PRIVATE ramo::firmware ramo::plant ramo::options)
+  target_link_libraries(ramo_record_firmware_session PRIVATE ramo::firmware ramo::plant ramo::options ramo_test_source_path)
   target_include_directories(ramo_record_firmware_session PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(ramo_record_firmware_session PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The generator of the committed sessions under tests/data/replay (issue 11; a tool, run on
@@ -14,6 +13,5 @@ endif()
 # `cmake --build build/release --target ramo_record_replay_sessions`.
 if(TARGET ramo_sim AND NOT CMAKE_CROSSCOMPILING)
   add_executable(ramo_record_replay_sessions EXCLUDE_FROM_ALL ${CMAKE_CURRENT_LIST_DIR}/record_replay_sessions.cpp)
-  target_link_libraries(ramo_record_replay_sessions PRIVATE ramo::sim ramo::options)
-  target_compile_definitions(ramo_record_replay_sessions PRIVATE RAMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(ramo_record_replay_sessions PRIVATE ramo::sim ramo::options ramo_test_source_path)
 endif()

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/source_path.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/sim/scenario.hpp"
 #include "ramo/sim/simulator.hpp"
@@ -24,8 +25,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: ramo_record_replay_sessions [OUT_ROOT]\n");
     return 2;
   }
-  const std::string src = RAMO_SOURCE_DIR;
-  const std::string root = argc == 2 ? argv[1] : src + "/tests/data/replay";
+  const std::string root = argc == 2 ? argv[1] : ramo::test::sourcePath("tests/data/replay");
   // 2 Hz keeps the perception files small; the sessions are replay fixtures (bit-exact
   // commands), not safety runs. At 2 Hz scenario A's obstacle (12-15 cm/s) moves 6-7 cm
   // between frames, more than the margin, and the tool touches it (-4.9 cm since session 8;
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   int rc = 0;
   for (const char* name : scenarios) {
     try {
-      ramo::sim::Scenario sc = ramo::sim::loadScenario(src + "/config/scenarios/" + name + ".yaml");
+      ramo::sim::Scenario sc = ramo::sim::loadScenario(ramo::test::sourcePath(std::string("config/scenarios/") + name + ".yaml"));
       sc.cloud.rate_hz = kCloudRateHz;
       sc.perception_max_age_s = std::max(sc.perception_max_age_s, 1.2 / kCloudRateHz);
       const std::string dir = root + "/" + name;

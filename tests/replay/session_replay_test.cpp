@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/source_path.hpp"
 #include "ramo/plant/session_replay.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ constexpr bool kExact = true;
 /// 0 in B and E; the states, controlwords and QP iteration counts are identical.
 constexpr std::int32_t kAarch64ToleranceCounts = 4;
 
-std::string src(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+std::string src(const std::string& rel) { return ramo::test::sourcePath(rel); }
 
 struct Baseline {
   std::uint64_t total = 0;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/source_path.hpp"
 #include "ramo/plant/session_replay.hpp"
 #include "ramo/sim/scenario.hpp"
 #include "ramo/sim/simulator.hpp"
@@ -18,7 +19,7 @@ namespace {
 using namespace ramo;
 namespace fs = std::filesystem;
 
-std::string src(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+std::string src(const std::string& rel) { return ramo::test::sourcePath(rel); }
 
 /// Records scenario E (drive fault at 3 s; the run ends 0.1 s after the stop) once.
 const std::string& recordedE() {

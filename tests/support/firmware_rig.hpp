@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "source_path.hpp"
 #include "ramo/config/bus_loader.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/application.hpp"
@@ -20,7 +21,7 @@
 
 namespace ramo::test {
 
-inline std::string firmwareSource(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+inline std::string firmwareSource(const std::string& rel) { return sourcePath(rel); }
 
 /// Damped least squares on the tool pose (position and orientation): q with
 /// tool(q) = (p, R) from `seed`. Start-up code.

@@ -4,19 +4,9 @@
 #include <string>
 
 #include "ramo/core/chain.hpp"
+#include "source_path.hpp"  // test::sourcePath, for the files that include this one
 
 namespace ramo::test {
-
-/// RAMO_SOURCE_DIR/rel. Appended, not `std::string(dir) + "/" + rel`: GCC 12 at -O3 reports a
-/// bogus -Warray-bounds in that temporary's memcpy for some lengths of the checkout path (a CI
-/// clone failed with it where a shorter path built).
-inline std::string sourcePath(const std::string& rel) {
-  std::string path(RAMO_SOURCE_DIR);
-  path.reserve(path.size() + 1 + rel.size());
-  path.push_back('/');
-  path.append(rel);
-  return path;
-}
 
 /// Uniform random joint vector inside the chain's limits (seeded engine, no global RNG).
 template <int NJ>

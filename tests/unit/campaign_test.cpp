@@ -8,13 +8,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/source_path.hpp"
 #include "ramo/sim/campaign.hpp"
 #include "ramo/sim/scene.hpp"
 
 namespace ramo::sim {
 namespace {
 
-std::string src(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+std::string src(const std::string& rel) { return ramo::test::sourcePath(rel); }
 std::filesystem::path tmpDir() {
   const auto p = std::filesystem::temp_directory_path() / ("ramo_campaign_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(p);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/source_path.hpp"
 #include "ramo/config/model_loader.hpp"
 
 namespace {
@@ -55,7 +56,7 @@ std::string write(const std::string& name, const std::string& text) {
 
 std::string demos(const std::string& set) {
   std::string s;
-  for (int n = 1; n <= 5; ++n) s += std::string(" ") + RAMO_SOURCE_DIR + "/config/demos/" + set + "/demo_" + std::to_string(n) + ".csv";
+  for (int n = 1; n <= 5; ++n) s += " " + ramo::test::sourcePath("config/demos/" + set + "/demo_" + std::to_string(n) + ".csv");
   return s;
 }
 

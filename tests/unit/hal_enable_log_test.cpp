@@ -11,13 +11,14 @@
 #include <sstream>
 
 #include "enable_log.hpp"
+#include "source_path.hpp"
 #include "ramo/hal/candump_replay_bus.hpp"
 
 namespace ramo {
 namespace {
 
-const std::string kLog = std::string(RAMO_SOURCE_DIR) + "/tests/data/enable_sequence.log";
-const std::string kBus = std::string(RAMO_SOURCE_DIR) + "/config/buses/ur10e_3bus.yaml";
+const std::string kLog = test::sourcePath("tests/data/enable_sequence.log");
+const std::string kBus = test::sourcePath("config/buses/ur10e_3bus.yaml");
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 
+#include "../support/source_path.hpp"
 #include "ramo/core/trajectory/motion_model.hpp"
 #include "ramo/learn/ppca.hpp"
 
@@ -190,8 +191,8 @@ TEST(Ppca, ShippedDemonstrationsProjectThroughTheRuntimeModel) {
   for (const char* set : {"gripper", "bin"}) {
     std::vector<Demonstration> demos;
     for (int n = 1; n <= 5; ++n) {
-      demos.push_back(readDemonstrationCsv(std::string(RAMO_SOURCE_DIR) + "/config/demos/" + set + "/demo_" +
-                                           std::to_string(n) + ".csv"));
+      demos.push_back(readDemonstrationCsv(test::sourcePath(std::string("config/demos/") + set + "/demo_" +
+                                                            std::to_string(n) + ".csv")));
     }
     LearnOptions o;
     o.latent = 2;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 
+#include "../support/source_path.hpp"
 #include "../support/trajectory_models.hpp"
 #include "ramo/config/model_loader.hpp"
 #include "ramo/core/dims.hpp"
@@ -51,7 +52,7 @@ TEST(ModelIo, RoundTripsBitExactly) {
 
 TEST(ModelIo, ShippedModelsAreWhatRamoLearnComputes) {
   for (const char* set : {"gripper", "bin"}) {
-    const std::string path = std::string(RAMO_SOURCE_DIR) + "/config/models/" + set + ".yaml";
+    const std::string path = test::sourcePath(std::string("config/models/") + set + ".yaml");
     traj::MotionModelFor<SuctionDims> mm;
     loadMotionModel(path, mm);
     EXPECT_TRUE(mm.loaded());
@@ -59,7 +60,7 @@ TEST(ModelIo, ShippedModelsAreWhatRamoLearnComputes) {
     EXPECT_EQ(shipped.samplesCount(), 100);
     EXPECT_EQ(shipped.latentCount(), 4);
     std::vector<learn::Demonstration> demos;
-    for (const auto& f : shipped.source_files) demos.push_back(learn::readDemonstrationCsv(std::string(RAMO_SOURCE_DIR) + "/" + f));
+    for (const auto& f : shipped.source_files) demos.push_back(learn::readDemonstrationCsv(test::sourcePath(f)));
     learn::LearnOptions o;
     o.latent = 4;
     traj::LearnedModel fresh = learn::learnModel(demos, o);
@@ -120,7 +121,7 @@ TEST(ModelIo, BadFilesNameTheLine) {
 TEST(ModelIo, ShippedModelDerivativesMatchFiniteDifferences) {
   for (const char* set : {"gripper", "bin"}) {
     traj::MotionModel<100, 4> mm;
-    loadMotionModel(std::string(RAMO_SOURCE_DIR) + "/config/models/" + set + ".yaml", mm);
+    loadMotionModel(test::sourcePath(std::string("config/models/") + set + ".yaml"), mm);
     const auto def = traj::LocalDeformation<5>::evenlySpaced();
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> us(0.001, 0.999), uc(-1.0, 1.0);
@@ -147,7 +148,7 @@ TEST(ModelIo, ShippedModelDerivativesMatchFiniteDifferences) {
 }
 
 TEST(ModelIo, WrongDeploymentSizeSaysWhichCount) {
-  const std::string path = std::string(RAMO_SOURCE_DIR) + "/config/models/bin.yaml";
+  const std::string path = test::sourcePath("config/models/bin.yaml");
   traj::MotionModel<100, 3> mm;
   try {
     loadMotionModel(path, mm);

@@ -21,6 +21,7 @@
 
 #include "ramo/core/qp/qp.hpp"
 #include "support/qp_sequence.hpp"
+#include "support/source_path.hpp"
 
 namespace ramo {
 namespace {
@@ -29,7 +30,7 @@ constexpr int kN = 40;
 constexpr int kM = 64;
 using Problem = qp::QpProblem<kN, kM>;
 
-const std::string kBaselinePath = std::string(RAMO_SOURCE_DIR) + "/tests/data/qp_iterations_baseline.json";
+const std::string kBaselinePath = test::sourcePath("tests/data/qp_iterations_baseline.json");
 // Allowed excess over the baseline: 2 % of a total, 2 iterations on a maximum.
 constexpr double kTotalTolerance = 0.02;
 constexpr long kMaxTolerance = 2;

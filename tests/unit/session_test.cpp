@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "../support/source_path.hpp"
 #include "ramo/plant/session_replay.hpp"
 #include "ramo/hal/virtual_bus.hpp"
 
@@ -41,9 +42,9 @@ class SessionFiles : public ::testing::Test {
     firmware::PerceptionLogWriter w(path("perception.bin.gz"));
     w.close();
     firmware::writeGzipFile(path("bus.log.gz"), "");
-    write("session.yaml", "format: ramo-session 1\nname: t\ntask: " + std::string(RAMO_SOURCE_DIR) +
-                              "/config/tasks/suction_sphere.yaml\nbus: " + RAMO_SOURCE_DIR +
-                              "/config/buses/ur10e_3bus.yaml\ncycles: 10\nperiod: 0.001\n" + extra);
+    write("session.yaml", "format: ramo-session 1\nname: t\ntask: " + test::sourcePath("config/tasks/suction_sphere.yaml") +
+                              "\nbus: " + test::sourcePath("config/buses/ur10e_3bus.yaml") +
+                              "\ncycles: 10\nperiod: 0.001\n" + extra);
   }
   static std::string errorOf(const std::function<void()>& f) {
     try {

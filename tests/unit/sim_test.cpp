@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../support/source_path.hpp"
 #include "ramo/config/error.hpp"
 #include "ramo/config/urdf_loader.hpp"
 #include "ramo/sim/arm_model.hpp"
@@ -18,7 +19,7 @@
 namespace ramo::sim {
 namespace {
 
-std::string src(const std::string& rel) { return std::string(RAMO_SOURCE_DIR) + "/" + rel; }
+std::string src(const std::string& rel) { return ramo::test::sourcePath(rel); }
 std::string outDir(const std::string& name) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ramo_sim_test_" + std::to_string(::getpid())) / name;
   std::filesystem::create_directories(p);
