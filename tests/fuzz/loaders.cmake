@@ -34,7 +34,8 @@ foreach(_t IN LISTS _ramo_loader_fuzz_targets)
     add_test(NAME fuzz_${_t} COMMAND fuzz_${_t} -max_total_time=10 -rss_limit_mb=2048 -timeout=5
              -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${_t}_ ${_work} ${_seed})
   else()
-    add_executable(fuzz_${_t} ${_src} ${CMAKE_CURRENT_LIST_DIR}/fuzz_corpus_main.cpp)
+    add_executable(fuzz_${_t} ${_src})
+    target_link_libraries(fuzz_${_t} PRIVATE ramo_fuzz_corpus_main)  # main(), tests/fuzz/CMakeLists.txt
     # Random bytes rarely get past the YAML/JSON parser, and each input is a file write:
     # 2000 of them (the libFuzzer preset does the real search).
     add_test(NAME fuzz_${_t} COMMAND fuzz_${_t} -random=2000 ${_seed})
