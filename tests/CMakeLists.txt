@@ -75,7 +75,8 @@ endif()
 # (test_chain, test_collision_hull, test_alloc_core, test_alloc_collision) compile clean in
 # their own include order, so they keep it rather than every test losing those warnings.
 # Likewise test_alloc_session_replay in the alloc preset (-O2 -g: a false -Warray-bounds in
-# std::string at session_replay_alloc_test.cpp:35 with the PCH, none without). The asan
+# std::string at session_replay_alloc_test.cpp:35 with the PCH, none without; that line built
+# the checkout path itself and now calls test::sourcePath: not re-checked with the PCH). The asan
 # preset uses the PCH too (same flags for the PCH and the tests, so -Winvalid-pch holds).
 function(ramo_add_test name)
   cmake_parse_arguments(T "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
