@@ -29,3 +29,9 @@ target_compile_options(ramo_rt_options INTERFACE -fno-exceptions -fno-rtti)
 # (CI's -O2 time): test_sim 58.8 (62.3), test_firmware 59.6 (44.8), test_campaign 32.9 (32.3),
 # test_controller_adversarial 26.6 (31.0), test_property_qp 27.9 (25.9). The release and
 # aarch64 builds are untouched.
+# Tried and dropped (session 13): the test sources alone at -O0 in this preset (their own PCH
+# at -O0 too). Compile CPU s of five test TUs, -O1 -> -O0: trajectory_fd_test 31.2 -> 24.9,
+# qp_test 31.7 -> 30.5, firmware_test 35.0 -> 27.6, controller_test 22.0 -> 15.2,
+# manifold_goal_pose_test 24.0 -> 16.4 (143.9 -> 114.6, -20 %), but test code that
+# instantiates Eigen and core's templates itself runs far slower under ASan at -O0:
+# test_controller 27.3 -> 60.9 CPU s, more than the 6.8 s its compile saved.

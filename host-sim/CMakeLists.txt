@@ -11,6 +11,10 @@ find_package(nlohmann_json 3 REQUIRED)
 # (cmd_bench 48.2, cmd_manifold 39.1 before; the two unity TUs 68.3 and 47.0).
 # Two batches per target keep both cores of the CI machine busy. A name defined in two files'
 # anonymous namespaces collides in a unity TU: give it one home (qp_json.hpp's kQpFile*).
+# Tried and dropped (session 13) for the release CLI, which keeps one TU per file: a
+# precompiled header (CLI11, nlohmann::json, Eigen, controller.hpp, deployment.hpp,
+# simulator.hpp, iostream/filesystem/fstream/sstream) costs about 22 CPU s to build and did not
+# make cmd_bench.cpp cheaper (23.0 -> 24.0 CPU s): at -O3 these TUs are back-end bound.
 option(RAMO_HOST_SIM_UNITY "Compile ramo_sim and the ramo CLI as unity builds (two TUs each)" OFF)
 add_subdirectory(report)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sim.cmake)
