@@ -591,7 +591,10 @@ void crossingSolid(const CrossingSpec& x, const NominalPath& nominal, Drawer& d,
       for (std::size_t j = 0; j < nominal.arm[k].size(); ++j) {
         worst = std::min(worst, segmentDistance(c, nominal.arm[k][j].first, nominal.arm[k][j].second) - nominal.capsule_radius[j]);
       }
-      for (std::size_t j = 0; j < nominal.tool[k].size(); ++j) worst = std::min(worst, (c - nominal.tool[k][j]).norm() - nominal.tool_radius[j]);
+      if (k >= nominal.tool.size()) continue;  // a nominal path recorded without the tool hull
+      for (std::size_t j = 0; j < nominal.tool[k].size() && j < nominal.tool_radius.size(); ++j) {
+        worst = std::min(worst, (c - nominal.tool[k][j]).norm() - nominal.tool_radius[j]);
+      }
     }
     return worst - bound - clear;
   };
