@@ -17,5 +17,5 @@ vary:
     heading: [0, 2*pi]          # rad: horizontal direction of travel
     time: [3.0, 7.0]            # s: its centre passes the crossing point then
     travel: 0.8                 # m: it appears 0.4 m before the crossing point and vanishes 0.4 m after
-    clear: 0.1                  # m: it appears this far from the arm and passes this far from the mount and shoulder
+    clear: 0.1                  # m: it appears this far from the arm and passes this far from the mount column
 pass: {expected_met: 0.95, contact_free: 0.99}

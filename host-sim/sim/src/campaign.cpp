@@ -513,21 +513,22 @@ void reachHand(const Campaign& c, const ReachSpec& x, const NominalPath& nominal
   s.hand = h;
 }
 
-/// A part of the arm that cannot get out of a solid's way: the stretch of a joint axis (the
-/// first or the second) that the nominal arm's capsules cover at the start, as a capsule.
-/// No joint moves a point of the first axis (the J1 column; continued 1 m down: the mount under
-/// the base); only the first turns a point of the second about itself (the shoulder housing),
-/// so neither can move away from a solid that comes at it other than sideways.
-/// radius 0: no capsule covers the axis.
+/// The part of the arm that cannot get out of a solid's way: the stretch of the first joint's
+/// axis that the nominal arm's capsules cover at the start (the J1 column, and the shoulder
+/// housing where it contains the axis), continued 1 m down (the mount under the base), as a
+/// capsule: no joint moves a point of it. radius 0: no capsule covers the axis. (The second
+/// axis's housing was a fixed part too for a while: only J1 turns it, but turning J1 does take
+/// it out of the way of a solid that comes from the side, and the runs that rule removed were a
+/// weakness of the controller, not an unavoidable contact: docs/campaign-format.md.)
 struct FixedPart {
   Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
   double radius = 0.0;
 };
 
-FixedPart fixedPart(const NominalPath& n, std::size_t axis) {
+FixedPart mountColumn(const NominalPath& n) {
   FixedPart m;
   if (n.arm.empty()) return m;
-  const Vec3 o = n.axis_origin[axis], u = n.axis_dir[axis].normalized();
+  const Vec3 o = n.axis_origin[0], u = n.axis_dir[0].normalized();
   double lo = 1e9, hi = -1e9;
   for (std::size_t j = 0; j < n.arm[0].size(); ++j) {
     for (double a = -2.0; a <= 2.0; a += 0.005) {
@@ -538,7 +539,7 @@ FixedPart fixedPart(const NominalPath& n, std::size_t axis) {
     }
   }
   if (m.radius > 0.0) {
-    m.bottom = o + (lo - (axis == 0 ? 1.0 : 0.0)) * u;
+    m.bottom = o + (lo - 1.0) * u;
     m.top = o + hi * u;
   }
   return m;
@@ -547,9 +548,8 @@ FixedPart fixedPart(const NominalPath& n, std::size_t axis) {
 /// vary.crossing: a solid on a straight horizontal line through a point of the nominal tool
 /// path. Something that walks past a robot comes from somewhere: a heading whose solid would
 /// appear nearer than `clear` to the nominal arm or tool (within the first 0.3 s it is there:
-/// a cloud frame or two) or whose line passes nearer than `clear` to the mount or the shoulder
-/// (FixedPart: no joint can move them out of its way) is drawn again, up to 32 times, else the
-/// best of them is kept. Measured before the rule (200 runs each): of A_panda_crossing's 8 arm contacts, 6
+/// a cloud frame or two) or whose line passes nearer than `clear` to the mount column (no joint
+/// can move it out of the way) is drawn again, up to 32 times, else the best of them is kept. Measured before the rule (200 runs each): of A_panda_crossing's 8 arm contacts, 6
 /// solids appeared inside a link and 2 drove along the approach axis into the shoulder.
 void crossingSolid(const CrossingSpec& x, const NominalPath& nominal, Drawer& d, Scenario& s, std::vector<DrawnValue>& drawn) {
   MovingSolid m;
@@ -570,7 +570,7 @@ void crossingSolid(const CrossingSpec& x, const NominalPath& nominal, Drawer& d,
   const double bound = shape == "box" ? std::sqrt(3.0) * size : size;  // the solid's bounding sphere
   const double half = 0.5 * travel / speed;
   const double t0 = std::max(0.0, when - half), t1 = when + half;
-  const std::array<FixedPart, 2> fixed{fixedPart(nominal, 0), fixedPart(nominal, 1)};
+  const FixedPart column = mountColumn(nominal);
   Vec3 p0, p1;
   // How far beyond `clear` the heading's solid stays from the mount column and, on appearing,
   // from the arm and the tool (< 0: nearer).
@@ -580,10 +580,8 @@ void crossingSolid(const CrossingSpec& x, const NominalPath& nominal, Drawer& d,
     a = point - dir * speed * (when - t0);
     b = point + dir * speed * (t1 - when);
     double worst = 1e9;
-    for (const FixedPart& part : fixed) {
-      for (double f = 0.0; f <= 1.0 && part.radius > 0.0; f += 0.01) {
-        worst = std::min(worst, segmentDistance(a + f * (b - a), part.bottom, part.top) - part.radius);
-      }
+    for (double f = 0.0; f <= 1.0 && column.radius > 0.0; f += 0.01) {
+      worst = std::min(worst, segmentDistance(a + f * (b - a), column.bottom, column.top) - column.radius);
     }
     for (double t = t0; t <= t0 + 0.3 && !nominal.arm.empty(); t += 0.05) {
       const Vec3 c = a + dir * speed * (t - t0);

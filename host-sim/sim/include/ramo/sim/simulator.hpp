@@ -54,8 +54,7 @@ struct SimResult {
   std::vector<std::vector<Vec3>> tool_sphere_path;
   std::vector<double> tool_sphere_radius;
   /// With record_arm_path: the first two joints' axes at the start (a point on each and its
-  /// unit direction, world): no joint moves a point of the first, only the first turns a point
-  /// of the second about it (the campaigns' mount and shoulder).
+  /// unit direction, world): no joint moves a point of the first (the campaigns' mount column).
   std::array<Vec3, 2> axis_origin{Vec3::Zero(), Vec3::Zero()}, axis_dir{Vec3::UnitZ(), Vec3::UnitZ()};
   std::uint64_t cycles = 0;
   double max_step_us = 0.0;               ///< wall clock, worst application cycle (not deterministic)
