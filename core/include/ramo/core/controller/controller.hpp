@@ -345,20 +345,36 @@ class Controller {
   /// One cycle. Allocation-free, exception-free, bounded (QP iteration cap).
   void step(const Inputs& in, Outputs& out);
 
-  [[nodiscard]] const VecF& chi() const { return chi_; }
+  [[nodiscard]] const VecF& chi() const { return state_.chi; }
   [[nodiscard]] const Config& config() const { return config_; }
   [[nodiscard]] const Chain<kJ>& chain() const { return chain_; }
   [[nodiscard]] const Model& model() const { return model_; }
   [[nodiscard]] const Manifold& manifold() const { return manifold_; }
   [[nodiscard]] const Problem& lastProblem() const { return problem_; }
   [[nodiscard]] Solver& solver() { return solver_; }
-  [[nodiscard]] bool started() const { return started_; }
+  [[nodiscard]] bool started() const { return state_.started; }
   static constexpr int kLogCapacity = 16 + 2 * kH + D::kMaxDistanceRows + D::kSkinCells + manifold::kMaxNonlinearBounds + kAm + kM + 2 * kJ;  // kJ damping + kJ joint-limit rows
   using Log = RowLog<kV, kLogCapacity>;
   /// Rows of the last step() when config.record_rows is set.
   [[nodiscard]] const Log& rows() const { return log_; }
   /// Overrides the feature variables (tests, and restoring a saved state).
-  void setChi(const VecF& chi) { chi_ = chi; }
+  void setChi(const VecF& chi) { state_.chi = chi; }
+  struct SphereTrack { std::uint64_t stamp = 0; bool valid = false; Vec3 point = Vec3::Zero(); double rate = 0.0; };
+  struct SkinTrack { double t = 0.0, distance = 0.0; double speed = 0.0; bool valid = false; };
+  struct State {
+    bool started = false;
+    VecF chi = VecF::Zero(); VecF chi_dot = VecF::Zero(); VecJ qd_cmd = VecJ::Zero(); double v_s = 0.0;
+    Pose model_frame; traj::OrientationProfile orientation; std::int64_t steps = 0;
+    Pose last_object; std::int64_t last_object_step = 0; bool have_object = false;
+    Vec3 object_v = Vec3::Zero(), object_w = Vec3::Zero();
+    std::int64_t stall_check_step = 0; double stall_check_s = 0.0, stall_check_goal = 0.0; double expected_progress = 0.0; bool stalled = false;
+    std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres + D::kLinkHullSpheres)> tracks{};
+    std::array<SkinTrack, static_cast<std::size_t>(D::kSkinCells)> skin_tracks{};
+    typename Solver::WarmStart warm_start;
+    Mat3 reference_obj = Mat3::Identity();  ///< the manifold's R_0 in the object frame (set by start())
+  };
+  [[nodiscard]] State state() const { State s = state_; s.warm_start = solver_.warmStart(); s.reference_obj = manifold_.reference_obj; return s; }
+  void setState(const State& s) { state_ = s; solver_.setWarmStart(s.warm_start); manifold_.reference_obj = s.reference_obj; }
   /// The trajectory f(s, chi_traj) in the world at any s for the current chi (for
   /// drawing and for the H instances). Allocation-free.
   void trajectoryAt(double s, Pose& out) const;
@@ -395,7 +411,7 @@ class Controller {
   /// Velocity of a point fixed in the moving model frame (0 for a world-frame model), m/s.
   [[nodiscard]] Vec3 frameVelocity(const Vec3& p, const Pose& object) const {
     if (!config_.model_in_object_frame) return Vec3::Zero();
-    return object_v_ + object_w_.cross(p - object.p);
+    return state_.object_v + state_.object_w.cross(p - object.p);
   }
   /// Keeps the first builder error of the cycle (every row and bound must enter the QP).
   void status(qp::BuildStatus st, Outputs& /*out*/) {
@@ -422,48 +438,11 @@ class Controller {
   Deformation deformation_;
   Manifold manifold_;
   Config config_;
-  bool configured_ = false, started_ = false;
+  bool configured_ = false;
 
-  // State (the cycle is a pure function of it and the inputs).
-  VecF chi_ = VecF::Zero();
-  VecF chi_dot_ = VecF::Zero();
-  VecJ qd_cmd_ = VecJ::Zero();
-  double v_s_ = 0.0;  ///< the profile's desired sdot of the last cycle
-  Pose model_frame_;  ///< world <- model
-  traj::OrientationProfile orientation_;
-  // The object's motion from perception (eq. 12's -de/dt for constraints 3, 6 and the
-  // trajectory hull): a filtered difference of the perceived poses.
-  // Times inside the controller are counted in steps since start() (steps_ * dt), never
-  // taken as differences of Inputs::t: a replayed session numbers its cycles from its own
-  // start, and t1 - t0 of the same interval then differs in its last bits.
-  std::int64_t steps_ = 0;
-  Pose last_object_;
-  std::int64_t last_object_step_ = 0;
-  bool have_object_ = false;
-  Vec3 object_v_ = Vec3::Zero(), object_w_ = Vec3::Zero();  ///< m/s, rad/s (world)
-  // Stall monitor (checkpoints every stall_timeout).
-  std::int64_t stall_check_step_ = 0;
-  double stall_check_s_ = 0.0, stall_check_goal_ = 0.0;
-  double expected_progress_ = 0.0;  ///< integral of v_s dt since the checkpoint
-  bool stalled_ = false;
-  /// Per tool-hull sphere: the nearest cloud point of the last frame and the filtered
-  /// closing rate of its distance from the obstacle's motion.
-  struct SphereTrack {
-    std::uint64_t stamp = 0;
-    bool valid = false;
-    Vec3 point = Vec3::Zero();
-    double rate = 0.0;  ///< m/s
-  };
-  std::array<SphereTrack, static_cast<std::size_t>(D::kToolHullSpheres + D::kLinkHullSpheres)> tracks_{};
-  /// Per skin cell: the last sample (its time and distance) and the filtered approach speed
-  /// of the person it senses.
-  struct SkinTrack {
-    double t = 0.0, distance = 0.0;
-    double speed = 0.0;  ///< m/s, >= 0
-    bool valid = false;
-  };
-  std::array<SkinTrack, static_cast<std::size_t>(D::kSkinCells)> skin_tracks_{};
   double skinSeparation(int cell, const Inputs& in, const RowV& row);
+
+  State state_;
 
   // Per-cycle scratch.
   ChainData<kJ> kin_;

@@ -86,7 +86,7 @@ ControllerStatus Controller<D>::configure(const Chain<kJ>& chain, const Model& m
   solver_.settings.max_iterations = D::kQpIterationCap;
   solver_.resetWarmStart();
   configured_ = true;
-  started_ = false;
+  state_.started = false;
   return ControllerStatus::kOk;
 }
 
@@ -112,12 +112,12 @@ bool Controller<D>::inputsFinite(const Inputs& in) const {
 
 template <class D>
 void Controller<D>::evaluateTrajectoryWorld(double s, traj::TrajectoryPoint<kM, kH>& pt) const {
-  const ChiTraj chi_traj = chi_.template segment<kTraj>(kIdxLm);
-  traj::evaluateTrajectory(model_, deformation_, orientation_, s, chi_traj, pt);
+  const ChiTraj chi_traj = state_.chi.template segment<kTraj>(kIdxLm);
+  traj::evaluateTrajectory(model_, deformation_, state_.orientation, s, chi_traj, pt);
   // Model frame -> world (rotation only for directions and Jacobians).
-  const Mat3& Rm = model_frame_.R;
-  pt.position.p = model_frame_ * pt.position.p;
-  pt.position.f_lm = model_frame_ * pt.position.f_lm;
+  const Mat3& Rm = state_.model_frame.R;
+  pt.position.p = state_.model_frame * pt.position.p;
+  pt.position.f_lm = state_.model_frame * pt.position.f_lm;
   pt.position.dp_ds = Rm * pt.position.dp_ds;
   pt.position.dp_dchi = Rm * pt.position.dp_dchi;
 }
@@ -142,11 +142,11 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
     Vec3 n;
     if (selfPairDistance(p, n) < 0.0) return ControllerStatus::kSelfCollision;
   }
-  orientation_.setStart(tool0.R);
+  state_.orientation.setStart(tool0.R);
   manifold::setInitialTaskFrame(manifold_, in.object.R, tool0.R);
-  model_frame_ = config_.model_in_object_frame ? in.object * config_.model_reference.inverse() : Pose::identity();
+  state_.model_frame = config_.model_in_object_frame ? in.object * config_.model_reference.inverse() : Pose::identity();
 
-  chi_.setZero();
+  state_.chi.setZero();
   // chi_am: preferred value, else the middle of finite bounds, else 0.
   const auto& b = manifold_.bounds;
   ChiAm am = ChiAm::Zero();
@@ -161,12 +161,12 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
       am[i] = std::min(0.0, b.upper[i]);
     }
   }
-  chi_.template segment<kAm>(kIdxAm) = am;
+  state_.chi.template segment<kAm>(kIdxAm) = am;
   if (manifold::goalPose(manifold_, in.object, am, goal_) == manifold::ManifoldStatus::kNonFinite || !goal_.p.allFinite() ||
       !goal_.R.allFinite()) {
     return ControllerStatus::kBadGoal;
   }
-  orientation_.setTarget(goal_.R);
+  state_.orientation.setTarget(goal_.R);
 
   // chi_lm: PPCA posterior mean (W'W + sigma^2 I)^-1 W' r for the two conditions
   // f_lm(0) = p_tool and f_lm(1) = p_G, with W the stacked world-frame bases.
@@ -175,11 +175,11 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   model_.evaluate(0.0, zero, p0);
   model_.evaluate(1.0, zero, p1);
   Eigen::Matrix<double, 6, kM> W;
-  W.template topRows<3>() = model_frame_.R * p0.W;
-  W.template bottomRows<3>() = model_frame_.R * p1.W;
+  W.template topRows<3>() = state_.model_frame.R * p0.W;
+  W.template bottomRows<3>() = state_.model_frame.R * p1.W;
   Eigen::Matrix<double, 6, 1> r;
-  r.template head<3>() = tool0.p - model_frame_ * p0.f;
-  r.template tail<3>() = goal_.p - model_frame_ * p1.f;
+  r.template head<3>() = tool0.p - state_.model_frame * p0.f;
+  r.template tail<3>() = goal_.p - state_.model_frame * p1.f;
   // The observation noise of the two conditions is the model's own sigma^2, but at least
   // (kStartConditionSigma)^2: with M = N - 1 the PPCA fit explains the demonstrations
   // exactly (sigma^2 = 0) and the posterior would be plain least squares, free to leave the
@@ -189,26 +189,26 @@ ControllerStatus Controller<D>::start(const Inputs& in) {
   Eigen::Matrix<double, kM, kM> A = W.transpose() * W;
   A.diagonal().array() += sigma2;
   const double bound = config_.gains.latent_bound;
-  chi_.template segment<kM>(kIdxLm) = A.ldlt().solve(W.transpose() * r).cwiseMax(-bound).cwiseMin(bound);
+  state_.chi.template segment<kM>(kIdxLm) = A.ldlt().solve(W.transpose() * r).cwiseMax(-bound).cwiseMin(bound);
 
-  chi_dot_.setZero();
-  qd_cmd_ = in.qd;
-  v_s_ = 0.0;
-  steps_ = 0;
-  stall_check_step_ = 0;
-  stall_check_s_ = 0.0;
-  stall_check_goal_ = (tool0.p - goal_.p).norm();
-  expected_progress_ = 0.0;
-  stalled_ = false;
-  for (SphereTrack& tr : tracks_) tr = SphereTrack{};
-  for (SkinTrack& tr : skin_tracks_) tr = SkinTrack{};
-  last_object_ = in.object;
-  last_object_step_ = 0;
-  have_object_ = true;
-  object_v_.setZero();
-  object_w_.setZero();
+  state_.chi_dot.setZero();
+  state_.qd_cmd = in.qd;
+  state_.v_s = 0.0;
+  state_.steps = 0;
+  state_.stall_check_step = 0;
+  state_.stall_check_s = 0.0;
+  state_.stall_check_goal = (tool0.p - goal_.p).norm();
+  state_.expected_progress = 0.0;
+  state_.stalled = false;
+  for (SphereTrack& tr : state_.tracks) tr = SphereTrack{};
+  for (SkinTrack& tr : state_.skin_tracks) tr = SkinTrack{};
+  state_.last_object = in.object;
+  state_.last_object_step = 0;
+  state_.have_object = true;
+  state_.object_v.setZero();
+  state_.object_w.setZero();
   solver_.resetWarmStart();
-  started_ = true;
+  state_.started = true;
   return ControllerStatus::kOk;
 }
 
@@ -338,7 +338,7 @@ double Controller<D>::trackSphere(int sphere, const Inputs& in, const collision:
   // (|c - p_old| - r: exact for a point, close for a surface patch). The robot's own motion
   // does not enter (both distances are taken at the same c). Filtered over frames, limited;
   // only a closing obstacle is fed forward (a receding one never lets the hull approach).
-  SphereTrack& tr = tracks_[static_cast<std::size_t>(sphere)];
+  SphereTrack& tr = state_.tracks[static_cast<std::size_t>(sphere)];
   if (prox == nullptr || in.cloud == nullptr) {
     tr = SphereTrack{};
     return 0.0;
@@ -372,7 +372,7 @@ double Controller<D>::skinSeparation(int cell, const Inputs& in, const RowV& row
   // and limited to 2 m/s, the hand speed ISO 13855 assumes; a gap over 0.25 s restarts it.
   constexpr double kFilter = 0.5, kSpeedMax = 2.0, kGapMax = 0.25;
   const SkinReading& rd = in.skin[static_cast<std::size_t>(cell)];
-  SkinTrack& tr = skin_tracks_[static_cast<std::size_t>(cell)];
+  SkinTrack& tr = state_.skin_tracks[static_cast<std::size_t>(cell)];
   const double t = in.t - rd.age;
   if (!tr.valid) {
     tr = SkinTrack{t, rd.distance, 0.0, true};
@@ -412,46 +412,46 @@ void Controller<D>::addDamping(double r, const VecJ& v_min, Outputs& out) {
 
 template <class D>
 void Controller<D>::trackObject(const Inputs& in) {
-  const bool moved = !have_object_ || in.object.p != last_object_.p || in.object.R != last_object_.R;
-  const double gap = static_cast<double>(steps_ - last_object_step_) * config_.dt;
+  const bool moved = !state_.have_object || in.object.p != state_.last_object.p || in.object.R != state_.last_object.R;
+  const double gap = static_cast<double>(state_.steps - state_.last_object_step) * config_.dt;
   if (!moved) {
     if (gap > config_.object_pose_gap) {
-      object_v_.setZero();
-      object_w_.setZero();
+      state_.object_v.setZero();
+      state_.object_w.setZero();
     }
     return;
   }
-  if (have_object_ && gap > 0.0 && gap <= config_.object_pose_gap) {
+  if (state_.have_object && gap > 0.0 && gap <= config_.object_pose_gap) {
     const double a = config_.object_rate_filter;
-    object_v_ += a * ((in.object.p - last_object_.p) / gap - object_v_);
-    object_w_ += a * (so3::log(in.object.R * last_object_.R.transpose()) / gap - object_w_);
+    state_.object_v += a * ((in.object.p - state_.last_object.p) / gap - state_.object_v);
+    state_.object_w += a * (so3::log(in.object.R * state_.last_object.R.transpose()) / gap - state_.object_w);
   } else {
-    object_v_.setZero();
-    object_w_.setZero();
+    state_.object_v.setZero();
+    state_.object_w.setZero();
   }
-  last_object_ = in.object;
-  last_object_step_ = steps_;
-  have_object_ = true;
+  state_.last_object = in.object;
+  state_.last_object_step = state_.steps;
+  state_.have_object = true;
 }
 
 template <class D>
 void Controller<D>::updateStallMonitor(double v_s, Outputs& out) {
-  expected_progress_ += v_s * config_.dt;
+  state_.expected_progress += v_s * config_.dt;
   if (out.goal_reached) {
-    stalled_ = false;
-  } else if (static_cast<double>(steps_ - stall_check_step_) * config_.dt >= config_.stall_timeout) {
-    const double s = chi_[kIdxS];
+    state_.stalled = false;
+  } else if (static_cast<double>(state_.steps - state_.stall_check_step) * config_.dt >= config_.stall_timeout) {
+    const double s = state_.chi[kIdxS];
     const double f = config_.stall_fraction;
-    const bool progressed = s - stall_check_s_ > f * expected_progress_ && expected_progress_ > 1e-9;
-    const bool closer = stall_check_goal_ - out.goal_position_error > f * stall_check_goal_;
-    stalled_ = !progressed && !closer;
-    stall_check_step_ = steps_;
-    stall_check_s_ = s;
-    stall_check_goal_ = out.goal_position_error;
-    expected_progress_ = 0.0;
+    const bool progressed = s - state_.stall_check_s > f * state_.expected_progress && state_.expected_progress > 1e-9;
+    const bool closer = state_.stall_check_goal - out.goal_position_error > f * state_.stall_check_goal;
+    state_.stalled = !progressed && !closer;
+    state_.stall_check_step = state_.steps;
+    state_.stall_check_s = s;
+    state_.stall_check_goal = out.goal_position_error;
+    state_.expected_progress = 0.0;
   }
-  out.stalled = stalled_;
-  if (stalled_) out.faults.set(Fault::kStalled);
+  out.stalled = state_.stalled;
+  if (state_.stalled) out.faults.set(Fault::kStalled);
 }
 
 template <class D>
@@ -459,7 +459,7 @@ void Controller<D>::collectTrajectoryHull(const Inputs& in) {
   const double reach = config_.d_th + config_.influence;
   const auto& hull = config_.traj_hull;
   if (hull.count == 0) return;
-  const double s_now = chi_[kIdxS];
+  const double s_now = state_.chi[kIdxS];
   RowV row;
   for (int h = 0; h < kH + 1; ++h) {
     // H instances at their s, plus one at the goal (s = 1) when configured.
@@ -499,13 +499,13 @@ template <class D>
 void Controller<D>::fallbackCommand(const Inputs& in, Outputs& out) {
   // Limit-aware stop from the measured q (the plant integrates q_target = q + qd_cmd dt
   // below); a non-finite q_i makes joint i brake at its acceleration limit.
-  qd_cmd_ = safeStopVelocity<kJ>(in.q, chain_.lower, chain_.upper, config_.joint_acceleration, config_.dt, qd_cmd_);
-  chi_dot_.setZero();
+  state_.qd_cmd = safeStopVelocity<kJ>(in.q, chain_.lower, chain_.upper, config_.joint_acceleration, config_.dt, state_.qd_cmd);
+  state_.chi_dot.setZero();
   out.fallback = true;
-  out.qd_cmd = qd_cmd_;
-  out.q_target = in.q.allFinite() ? VecJ(in.q + qd_cmd_ * config_.dt) : VecJ(out.q_target);
-  out.chi = chi_;
-  out.chi_dot = chi_dot_;
+  out.qd_cmd = state_.qd_cmd;
+  out.q_target = in.q.allFinite() ? VecJ(in.q + state_.qd_cmd * config_.dt) : VecJ(out.q_target);
+  out.chi = state_.chi;
+  out.chi_dot = state_.chi_dot;
 }
 
 template <class D>
@@ -531,12 +531,12 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   out.closest_link_body = -1;
   out.obstacle_rate = out.sigma_min = out.damping = out.person_speed = 0.0;
   build_error_ = qp::BuildStatus::kOk;
-  if (!started_) {
+  if (!state_.started) {
     out.faults.set(Fault::kNotStarted);
     fallbackCommand(in, out);
     return;
   }
-  ++steps_;
+  ++state_.steps;
   if (!inputsFinite(in)) {
     out.faults.set(Fault::kNonFiniteInput);
     fallbackCommand(in, out);
@@ -552,13 +552,13 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
 
   const ConstraintGains& g = config_.gains;
   const double dt = config_.dt;
-  const double s = chi_[kIdxS];
-  const ChiAm am = chi_.template segment<kAm>(kIdxAm);
+  const double s = state_.chi[kIdxS];
+  const ChiAm am = state_.chi.template segment<kAm>(kIdxAm);
   // A model that moves with the object follows it all the way (not only at start): the
   // goal stays where the demonstrations ended relative to the object, inside the prior.
   trackObject(in);
-  if (config_.model_in_object_frame) model_frame_ = in.object * config_.model_reference.inverse();
-  out.object_velocity = object_v_;
+  if (config_.model_in_object_frame) state_.model_frame = in.object * config_.model_reference.inverse();
+  out.object_velocity = state_.object_v;
   lap(out.timing.kinematics);
 
   // Goal on the manifold and the orientation profile's target.
@@ -570,7 +570,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     fallbackCommand(in, out);
     return;
   }
-  orientation_.setTarget(goal_.R);
+  state_.orientation.setTarget(goal_.R);
   manifold::manifoldRows(manifold_, am, manifold_rows_);
   lap(out.timing.manifold);
   evaluateTrajectoryWorld(s, here_);
@@ -587,7 +587,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   // limit of the last command, so the command never jumps; braking wins where they disagree.
   VecJ lbq, ubq;
   jointCommandBounds<kJ>(in.q, chain_.lower, chain_.upper, chain_.velocity_limit, config_.joint_acceleration, dt,
-                         qd_cmd_, lbq, ubq);
+                         state_.qd_cmd, lbq, ubq);
   for (int j = 0; j < kJ; ++j) {
     status(b.setBounds(j, lbq[j], ubq[j]), out);
     if (in.q[j] <= chain_.lower[j] || in.q[j] >= chain_.upper[j]) out.faults.set(Fault::kJointLimit);
@@ -618,7 +618,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   // PPCA prior on chi_lm: hard bounds at latent_bound standard deviations (the path stays in
   // the demonstrated space) and a soft pull towards the prior mean 0.
   for (int i = 0; i < kM; ++i) {
-    const double x = chi_[kIdxLm + i], lim = g.latent_bound;
+    const double x = state_.chi[kIdxLm + i], lim = g.latent_bound;
     status(b.setBounds(kJ + kIdxLm + i, std::min(0.0, (-lim - x) / dt), std::max(0.0, (lim - x) / dt)), out);
     row.setZero();
     row[kJ + kIdxLm + i] = 1.0;
@@ -683,7 +683,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const Vec3 e3 = end_.position.p - goal_.p;
     // de3/dt from the object's motion: the path's end moves with a model in the object
     // frame, the goal always does.
-    const Vec3 v_goal = object_v_ + object_w_.cross(goal_.p - in.object.p);
+    const Vec3 v_goal = state_.object_v + state_.object_w.cross(goal_.p - in.object.p);
     const Vec3 de3_dt = frameVelocity(end_.position.p, in.object) - v_goal;
     for (int a = 0; a < 3; ++a) {
       row.setZero();
@@ -697,14 +697,14 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   for (int h = 0; h < 2 * kH; ++h) {
     row.setZero();
     row[kJ + kIdxN + h] = 1.0;
-    status(b.addSoftEquality(row, -g.k4 * chi_[kIdxN + h], g.w4), out);
-    logRow(RowFamily::kAmplitude, chi_[kIdxN + h], g.k4, row);
+    status(b.addSoftEquality(row, -g.k4 * state_.chi[kIdxN + h], g.w4), out);
+    logRow(RowFamily::kAmplitude, state_.chi[kIdxN + h], g.k4, row);
   }
   // 5: sdot follows the reactive trapezoid (eq. 13, no feedback term).
   // The profile runs on its own desired value: a held motion keeps asking for v_max and
   // the joint acceleration bounds above make the restart a ramp.
-  const double v_s = trapezoidVelocity(config_.profile, s, v_s_, dt);
-  v_s_ = v_s;
+  const double v_s = trapezoidVelocity(config_.profile, s, state_.v_s, dt);
+  state_.v_s = v_s;
   row.setZero();
   row[kJ + kIdxS] = 1.0;
   status(b.addSoftEquality(row, v_s, g.w5), out);
@@ -771,7 +771,7 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const Vec3 Js = -(dd.d_omega * t6.tail<3>());
     const Eigen::Matrix<double, 3, kAm> Jam = dd.d_omega_f * here_.orientation.d_target * goal_.dw_dchi;
     // The goal orientation turns with the object: d(delta)/dt = d_omega_f d_target w_obj.
-    const Vec3 ddelta_dt = dd.d_omega_f * (here_.orientation.d_target * object_w_);
+    const Vec3 ddelta_dt = dd.d_omega_f * (here_.orientation.d_target * state_.object_w);
     // Near a singularity the orientation yields to the position (docs/controller.md,
     // "Orientation yields at a singularity"): the 6-D path cannot be followed there, the
     // position is what the demonstrations and the bends around obstacles define, while the
@@ -876,12 +876,12 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
     const SkinCellConfig& cell = config_.skin[k];
     if (!rd.valid) {
       out.faults.set(Fault::kSkinStale);
-      skin_tracks_[k] = SkinTrack{};
+      state_.skin_tracks[k] = SkinTrack{};
       continue;
     }
     out.min_skin_distance = std::min(out.min_skin_distance, rd.distance);
     if (rd.distance >= cell.influence) {
-      skin_tracks_[k] = SkinTrack{};
+      state_.skin_tracks[k] = SkinTrack{};
       continue;
     }
     const Pose frame = kin_.body[static_cast<std::size_t>(cell.body)] * cell.offset;
@@ -945,15 +945,15 @@ void Controller<D>::step(const Inputs& in, Outputs& out) {
   }
 
   // Integrate the feature variables; the joints are integrated by the drives.
-  qd_cmd_ = solution_.x.template head<kJ>();
-  chi_dot_ = solution_.x.template segment<kF>(kJ);
-  chi_ += chi_dot_ * dt;
-  chi_[kIdxS] = std::clamp(chi_[kIdxS], 0.0, 1.0);
+  state_.qd_cmd = solution_.x.template head<kJ>();
+  state_.chi_dot = solution_.x.template segment<kF>(kJ);
+  state_.chi += state_.chi_dot * dt;
+  state_.chi[kIdxS] = std::clamp(state_.chi[kIdxS], 0.0, 1.0);
   out.v_s = v_s;
-  out.qd_cmd = qd_cmd_;
-  out.q_target = in.q + qd_cmd_ * dt;
-  out.chi = chi_;
-  out.chi_dot = chi_dot_;
+  out.qd_cmd = state_.qd_cmd;
+  out.q_target = in.q + state_.qd_cmd * dt;
+  out.chi = state_.chi;
+  out.chi_dot = state_.chi_dot;
   fillOutputs(in, out);
   updateStallMonitor(v_s, out);
   if (clock != nullptr) out.timing.total = clock() - t0;
@@ -969,7 +969,7 @@ void Controller<D>::fillOutputs(const Inputs& in, Outputs& out) {
   out.goal_orientation_error = so3::log(kin_.tool.R * goal_.R.transpose()).norm();
   out.tracking_error = (kin_.tool.p - here_.position.p).norm();
   out.tracking_rotation = so3::log(kin_.tool.R * here_.orientation.R.transpose()).norm();
-  const double s = chi_[kIdxS];
+  const double s = state_.chi[kIdxS];
   out.goal_reached = s >= 1.0 - 1e-9 && out.goal_position_error <= config_.goal_position_tol &&
                      out.goal_orientation_error <= config_.goal_orientation_tol;
   static_cast<void>(in);

@@ -135,6 +135,13 @@ class QpSolver {
   void resetWarmStart() { warm_count_ = 0; }
   /// Size of the remembered active set.
   [[nodiscard]] int warmStartSize() const { return warm_count_; }
+  struct WarmStart {
+    Eigen::Matrix<int, NMax, 1> id = Eigen::Matrix<int, NMax, 1>::Zero();
+    Eigen::Matrix<std::int8_t, NMax, 1> sign = Eigen::Matrix<std::int8_t, NMax, 1>::Zero();
+    int count = 0;
+  };
+  [[nodiscard]] WarmStart warmStart() const { return {warm_id_, warm_sign_, warm_count_}; }
+  void setWarmStart(const WarmStart& w) { warm_id_ = w.id; warm_sign_ = w.sign; warm_count_ = w.count; }
 
   QpSettings settings;
 
