@@ -80,13 +80,21 @@ Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config:
   lower_ = task_->chain.lower;
   upper_ = task_->chain.upper;
   perception_ = std::make_unique<Perception>(options_.perception_max_age_s, options_.cloudMaxAge());
+  {
+    const config::ShadowDescription& sd = task_->description.shadows;
+    ShadowSettings shadows;
+    shadows.enabled = sd.enabled && sd.max_depth > 0.0;
+    shadows.max_depth = sd.max_depth;
+    if (sd.has_floor) shadows.floor_z = sd.floor_z;
+    perception_->setShadows(shadows);
+  }
   makeSelfFilter();
   // Start-up warm-up: one controller step from a plausible state (the middle of the joint
   // ranges, at rest, the task's object pose, the empty cloud), so that the storage and code
   // of a step are first touched here, at start-up, and not in a cycle: the first step of a
   // fresh controller costs 0.25-0.3 ms (ramo bench --rerun of the Ready -> Approach cycle),
-  // a later one ~0.02 ms. configure() again then returns the controller to not started, and
-  // the Ready -> Approach cycle starts the task as before, so no output changes.
+  // a later one ~0.02 ms. Restoring the configured state then returns the controller to not
+  // started (the State is all a step changes), so no output changes.
   {
     typename Ctl::Inputs w = in_;
     w.q = 0.5 * (lower_ + upper_);
@@ -94,12 +102,9 @@ Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config:
     w.object = task_->object_pose;
     w.object_known = true;
     w.cloud = &perception_->cloud();
+    warm_up_state_ = ctl_->state();
     if (ctl_->start(w) == ControllerStatus::kOk) ctl_->step(w, warm_up_out_);
-    // Back to configured-but-not-started (started() false, no warm start), as before.
-    if (ctl_->configure(task_->chain, task_->model, task_->deformation, task_->manifold, task_->config) !=
-        ControllerStatus::kOk) {
-      throw config::ConfigError(task_->description.file, 0, "the controller refused the task's configuration");
-    }
+    ctl_->setState(warm_up_state_);
   }
 }
 

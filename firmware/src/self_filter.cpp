@@ -45,6 +45,7 @@ SelfFilter<J>::SelfFilter(const Chain<J>& chain, std::vector<SelfFilterSphere> s
 template <int J>
 int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) {
   labels_.clear();
+  posed_ = false;
   // The robot's spheres at the frame's stamp, and their bounding box (most points are
   // outside it and cost one comparison).
   Vec3 lo = Vec3::Constant(1.0), hi = Vec3::Constant(-1.0);  // empty
@@ -72,6 +73,9 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
       lo = lo.cwiseMin(world_centre_[i] - Vec3::Constant(r));
       hi = hi.cwiseMax(world_centre_[i] + Vec3::Constant(r));
     }
+    posed_ = true;
+    posed_lo_ = lo;
+    posed_hi_ = hi;
   }
   Pose solid;  // the object's solid in the base frame
   const bool with_object = settings_.object && object != nullptr;
@@ -112,6 +116,28 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
   stats_.removed_robot.fetch_add(robot, std::memory_order_relaxed);
   stats_.removed_object.fetch_add(obj, std::memory_order_relaxed);
   return kept;
+}
+
+template <int J>
+void SelfFilter<J>::clipShadows(const Vec3* points, int n, float* depth) const {
+  if (!posed_) return;
+  for (int k = 0; k < n; ++k) {
+    const Vec3& p = points[k];
+    // Only a point over the robot's bounds (in x, y, and not below them) can shadow it.
+    if (depth[k] <= 0.0f || p.x() < posed_lo_.x() || p.x() > posed_hi_.x() || p.y() < posed_lo_.y() ||
+        p.y() > posed_hi_.y() || p.z() < posed_lo_.z()) {
+      continue;
+    }
+    double h = depth[k];
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      const Vec3& c = world_centre_[i];
+      const double rho2 = (p.x() - c.x()) * (p.x() - c.x()) + (p.y() - c.y()) * (p.y() - c.y());
+      if (rho2 >= world_r2_[i]) continue;
+      const double top = c.z() + std::sqrt(world_r2_[i] - rho2);  // the sphere's surface under p
+      if (top <= p.z()) h = std::min(h, p.z() - top);
+    }
+    depth[k] = static_cast<float>(h);
+  }
 }
 
 template class SelfFilter<6>;

@@ -136,17 +136,19 @@ void Application<D>::supervise(std::int64_t now_ns, std::int64_t lateness_ns) {
       if (options_.start_when_ready && in_.object_known) {
         in_.q = target_;  // start the task from the position the drives hold (no jump)
         in_.qd.setZero();
-        // Warm-up: one discarded step from the started task, then start() again (it
-        // resets chi, the profile and the QP's warm start). The first step of a freshly
-        // built controller touches its storage and code for the first time and takes
-        // 3-5x a normal cycle (bench_controller, first_us: ~0.25 ms against ~0.05 ms);
-        // paying that here, in a cycle without motion, keeps the first Approach cycle
-        // like every other. Deterministic: the same inputs give the same warm-up.
+        // Warm-up: one discarded step from the started task ("save, step, restore": the
+        // controller's State is everything a step carries on, so the restored controller
+        // is bit for bit the one start() left). The first step of a freshly started task
+        // touches its storage and code for the first time and takes 3-5x a normal cycle
+        // (bench_controller, first_us: ~0.25 ms against ~0.05 ms); paying that here, in a
+        // cycle without motion, keeps the first Approach cycle like every other.
+        // Deterministic: the same inputs give the same warm-up.
         const std::int64_t w0 = clock != nullptr ? clock() : 0;
-        bool started = ctl_->start(in_) == ControllerStatus::kOk;
+        const bool started = ctl_->start(in_) == ControllerStatus::kOk;
         if (started) {
+          warm_up_state_ = ctl_->state();
           ctl_->step(in_, warm_up_out_);
-          started = ctl_->start(in_) == ControllerStatus::kOk;
+          ctl_->setState(warm_up_state_);
         }
         if (clock != nullptr) timing_.warm_up = clock() - w0;
         if (started) {

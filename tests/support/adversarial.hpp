@@ -225,12 +225,12 @@ inline std::unique_ptr<Scenario> makeScenario(Case c, Config base = suctionConfi
   if (sc->controller->start(in) != ControllerStatus::kOk) std::abort();
   if (at_bound) {
     // Start chi_am on its bounds (start() put it at the out-of-bounds preferred values).
-    Controller6::VecF chi = sc->controller->chi();
+    auto st = sc->controller->state();
     const auto& b = sc->controller->manifold().bounds;
     for (int i = 0; i < Controller6::kAm; ++i) {
-      chi[Controller6::kIdxAm + i] = std::clamp(chi[Controller6::kIdxAm + i], b.lower[i], b.upper[i]);
+      st.chi[Controller6::kIdxAm + i] = std::clamp(st.chi[Controller6::kIdxAm + i], b.lower[i], b.upper[i]);
     }
-    sc->controller->setChi(chi);
+    sc->controller->setState(st);
   }
   sc->cloud = std::make_unique<Cloud>();
   if (crowded) {

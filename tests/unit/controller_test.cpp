@@ -650,13 +650,19 @@ TEST(Controller, EveryConstraintJacobianMatchesFiniteDifferences) {
       auto copy = std::make_unique<SuctionController>(*c);
       auto x = in;
       x.q = in.q + sign * h * dir.head<6>();
-      copy->setChi(chi + sign * h * dir.tail<SuctionController::kF>());
+      auto st = copy->state();
+      st.chi = chi + sign * h * dir.tail<SuctionController::kF>();
+      copy->setState(st);
       Outputs o;
       copy->step(x, o);
       log = copy->rows();
     };
     auto base = std::make_unique<SuctionController>(*c);
-    base->setChi(chi);
+    {
+      auto st = base->state();
+      st.chi = chi;
+      base->setState(st);
+    }
     Outputs o0;
     base->step(in, o0);
     const auto& log0 = base->rows();

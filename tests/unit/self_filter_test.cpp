@@ -137,5 +137,53 @@ TEST_F(SelfFilterTest, ThePerceptionHandoffBuildsTheIndexFromTheKeptPoints) {
   EXPECT_EQ(h.cloud().stamp(), 0u);
 }
 
+// Occlusion shadows (perception.hpp): each kept point's segment reaches down to the frame's
+// lowest point or max_depth, and stops on top of the robot's spheres at the frame's pose.
+TEST_F(SelfFilterTest, ShadowsReachTheFloorOrTheirDepthAndStopOnTheArm) {
+  SelfFilter<6> f(task_->chain, spheres_, settings_, 256);
+  PerceptionHandoff<256> h;
+  h.setFilter(&f);
+  ShadowSettings sh;
+  sh.max_depth = 0.3;
+  h.setShadows(sh);
+  f.recordJoints(0, q_);
+  // A link sphere's top, and a point 5 cm straight over it (outside the sphere and its margin).
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    if (spheres_[i].radius > spheres_[k].radius) k = i;
+  }
+  const Vec3 c = sphereAt(q_, k);
+  const double top = c.z() + spheres_[k].radius + settings_.robot_margin;
+  const Vec3 over_arm(c.x(), c.y(), top + 0.05);
+  const Vec3 floor(1.5, 0.0, -0.2);           // the frame's lowest point
+  const Vec3 low(1.5, 0.3, -0.1);             // 0.1 m over the floor
+  const Vec3 high(1.5, 0.6, 0.6);             // 0.8 m over it: max_depth
+  const std::vector<Vec3> in = {over_arm, floor, low, high};
+  ASSERT_EQ(h.publishCloud(in.data(), 4, 0), collision::CloudBuildStatus::kOk);
+  const auto& idx = h.cloud();
+  ASSERT_EQ(idx.size(), 4);
+  ASSERT_TRUE(idx.hasShadows());
+  for (int i = 0; i < idx.size(); ++i) {
+    const Vec3& p = idx.point(i);
+    const double d = idx.shadowDepth(i);
+    if (p == floor) {
+      EXPECT_EQ(d, 0.0);
+    }
+    if (p == low) {
+      EXPECT_NEAR(d, 0.1, 1e-6);
+    }
+    if (p == high) {
+      EXPECT_NEAR(d, 0.3, 1e-6);
+    }
+    if (p == over_arm) {
+      EXPECT_NEAR(d, 0.05, 1e-6) << "stops on the arm, not through it";
+    }
+  }
+  // Disabled: no shadows at all.
+  h.setShadows(ShadowSettings{false});
+  ASSERT_EQ(h.publishCloud(in.data(), 4, kMs), collision::CloudBuildStatus::kOk);
+  EXPECT_FALSE(h.cloud().hasShadows());
+}
+
 }  // namespace
 }  // namespace ramo::firmware

@@ -218,6 +218,7 @@ class Application {
   typename Ctl::Inputs in_;
   typename Ctl::Outputs out_;
   typename Ctl::Outputs warm_up_out_;  ///< the discarded warm-up step of Ready -> Approach
+  typename Ctl::State warm_up_state_;  ///< the state the warm-up step restores
 
   std::int64_t (*clock_ns_)() = nullptr;  ///< options_.clock_ns, else the controller config's
   CycleTiming timing_;

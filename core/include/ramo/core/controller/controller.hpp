@@ -357,10 +357,13 @@ class Controller {
   using Log = RowLog<kV, kLogCapacity>;
   /// Rows of the last step() when config.record_rows is set.
   [[nodiscard]] const Log& rows() const { return log_; }
-  /// Overrides the feature variables (tests, and restoring a saved state).
-  void setChi(const VecF& chi) { state_.chi = chi; }
   struct SphereTrack { std::uint64_t stamp = 0; bool valid = false; Vec3 point = Vec3::Zero(); double rate = 0.0; };
   struct SkinTrack { double t = 0.0, distance = 0.0; double speed = 0.0; bool valid = false; };
+  /// Everything a cycle carries to the next: with the configuration, it determines the next
+  /// step() bit for bit. state() / setState() make a restart, and the firmware's warm-up step
+  /// ("save, step, restore": firmware/src/supervisor.cpp), exact by construction; a state may
+  /// be set on another controller configured alike (tests/unit/controller_restart_test.cpp).
+  /// A plain value: no heap, copyable in a cycle.
   struct State {
     bool started = false;
     VecF chi = VecF::Zero(); VecF chi_dot = VecF::Zero(); VecJ qd_cmd = VecJ::Zero(); double v_s = 0.0;
