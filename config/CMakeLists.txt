@@ -22,6 +22,7 @@ if(NOT TARGET yaml-cpp)
 endif()
 
 set(RAMO_CONFIG_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/arm_capsules.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/bus_loader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/deployment.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/file_check.cpp

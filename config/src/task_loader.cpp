@@ -55,8 +55,17 @@ class TaskParser : public YamlReader {
       return;
     }
     const std::string w = "perception.self_filter";
-    if (!n.IsMap()) fail(n, w + " must be false or a map {robot, robot_margin, object, object_margin, solid, max_joint_lag}");
-    allowKeys(n, {"robot", "robot_margin", "object", "object_margin", "solid", "max_joint_lag"}, w);
+    if (!n.IsMap()) {
+      fail(n, w + " must be false or a map {robot, robot_model, robot_margin, object, object_margin, solid, max_joint_lag}");
+    }
+    allowKeys(n, {"robot", "robot_model", "robot_margin", "object", "object_margin", "solid", "max_joint_lag"}, w);
+    if (n["robot_model"].IsDefined()) {
+      f.robot_model = resolve(file(), text(n["robot_model"], w + ".robot_model"));
+      f.robot_model_line = lineOf(n["robot_model"]);
+      if (!std::filesystem::exists(f.robot_model)) {
+        fail(n["robot_model"], w + ".robot_model: the capsule file " + f.robot_model + " does not exist");
+      }
+    }
     constexpr const char* kWhyMargin =
         "a self-filter margin covers the camera's noise and the arm's travel in a frame: millimetres to 10 cm";
     if (n["robot"].IsDefined()) f.robot = boolean(n["robot"], w + ".robot");

@@ -75,3 +75,9 @@ monitors:
   goal_position_tolerance: 0.001   # m
   goal_orientation_tolerance: 0.01 # rad
   stall_timeout: 3.0               # s
+perception:
+  self_filter:
+    # The robot's own points are those near its surface (the capsules the fit in that file
+    # documents), not the link hull, whose room to spare would hide an obstacle pressed into
+    # it (docs/task-format.md, "Self-filter").
+    robot_model: ../robots/panda.capsules.yaml

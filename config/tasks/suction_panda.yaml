@@ -62,3 +62,9 @@ monitors:
 skin:                              # proximity cells on the forearm (panda_link5) and the wrist (panda_link7)
   - {link: panda_link5, position: [0.0, 0.09, -0.15], rpy: [-1.5707963, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
   - {link: panda_link7, position: [0.0, 0.05, 0.0], rpy: [-1.5707963, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
+perception:
+  self_filter:
+    # The robot's own points are those near its surface (the capsules the fit in that file
+    # documents), not the link hull, whose room to spare would hide an obstacle pressed into
+    # it (docs/task-format.md, "Self-filter").
+    robot_model: ../robots/panda.capsules.yaml

@@ -60,3 +60,9 @@ skin:                              # proximity cells on the forearm and the wris
   - {link: forearm_link, position: [-0.30, 0.0, 0.06], rpy: [0.0, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
   - {link: wrist_1_link, position: [0.0, 0.0, 0.06], rpy: [0.0, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
   - {link: wrist_3_link, position: [0.0, 0.06, 0.0], rpy: [-1.5707963, 0.0, 0.0], influence: 0.15, stop_distance: 0.05}
+perception:
+  self_filter:
+    # The robot's own points are those near its surface (the capsules the fit in that file
+    # documents), not the link hull, whose room to spare would hide an obstacle pressed into
+    # it (docs/task-format.md, "Self-filter").
+    robot_model: ../robots/ur10e.capsules.yaml

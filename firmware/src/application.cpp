@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ramo/config/arm_capsules.hpp"
 #include "ramo/core/controller/safe_stop.hpp"
 
 namespace ramo::firmware {
@@ -318,26 +319,36 @@ void Application<D>::makeSelfFilter() {
   st.object_margin = f.object_margin;
   st.max_joint_lag_ns = std::llround(f.max_joint_lag * 1e9);
   st.object = f.object && config::objectSolid(task_->description, st.object_solid);
-  std::vector<SelfFilterSphere> spheres;
+  std::vector<SelfFilterPart> parts;
   // The robot's points go only with a link hull: with the tool hull alone the arm's points
   // would stay and the filter would remove a part of the robot, not the robot.
   if (f.robot && !task_->config.link_hull.empty()) {
-    for (const collision::LinkSphere& ls : task_->config.link_hull) spheres.push_back({ls.body, ls.centre, ls.radius});
-    for (const config::LinkSphereDescription& s : task_->description.filter_spheres) {
-      const int link = findLink(task_->chain, s.link);
-      if (link < 0) {
-        throw config::ConfigError(s.file, s.line, "filter_only sphere on '" + s.link + "', which is not a link of the chain");
+    if (!f.robot_model.empty()) {
+      // The arm's surface model (self_filter.hpp: the link hull's room to spare would hide
+      // an obstacle pressed into it); its errors carry the capsule file's line.
+      for (const config::ArmCapsule& c : config::loadArmCapsules(f.robot_model, task_->chain.description)) {
+        parts.push_back({c.body, c.a, c.b, c.radius});
       }
-      const LinkDescription& ld = task_->chain.description.links[static_cast<std::size_t>(link)];
-      spheres.push_back({ld.body, ld.offset * s.centre, s.radius});
+    } else {
+      for (const collision::LinkSphere& ls : task_->config.link_hull) {
+        parts.push_back(SelfFilterPart::sphere(ls.body, ls.centre, ls.radius));
+      }
+      for (const config::LinkSphereDescription& s : task_->description.filter_spheres) {
+        const int link = findLink(task_->chain, s.link);
+        if (link < 0) {
+          throw config::ConfigError(s.file, s.line, "filter_only sphere on '" + s.link + "', which is not a link of the chain");
+        }
+        const LinkDescription& ld = task_->chain.description.links[static_cast<std::size_t>(link)];
+        parts.push_back(SelfFilterPart::sphere(ld.body, ld.offset * s.centre, s.radius));
+      }
     }
     for (int i = 0; i < task_->config.tool_hull.count; ++i) {
       const collision::HullSphere& hs = task_->config.tool_hull.spheres[static_cast<std::size_t>(i)];
-      spheres.push_back({-1, hs.centre, hs.radius});
+      parts.push_back(SelfFilterPart::sphere(-1, hs.centre, hs.radius));
     }
   }
-  if (spheres.empty() && !st.object) return;
-  self_filter_ = std::make_unique<SelfFilter<kJ>>(task_->chain, std::move(spheres), st, D::kCloudCapacity);
+  if (parts.empty() && !st.object) return;
+  self_filter_ = std::make_unique<SelfFilter<kJ>>(task_->chain, std::move(parts), st, D::kCloudCapacity);
   perception_->setFilter(self_filter_.get());
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ramo::firmware {
 
@@ -28,15 +29,61 @@ bool withinSolid(const collision::ConvexObstacle& o, const Vec3& p, double m) {
   return false;
 }
 
+/// Squared distance of p to the segment a + t ab, t in [0, 1].
+double segmentDistance2(const Vec3& p, const Vec3& a, const Vec3& ab, double ab2) {
+  const double t = ab2 > 0.0 ? std::clamp((p - a).dot(ab) / ab2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).squaredNorm();
+}
+
+/// The highest z of the grown capsule (segment a + t ab, squared radius r2) on the vertical
+/// line through p's x, y; -inf when the line misses it. The horizontal distance of the line
+/// to the segment's point t is a convex quadratic rho2(t); the capsule's top over t is
+/// z(t) + sqrt(r2 - rho2(t)), concave where rho2 <= r2, so a golden-section search over that
+/// interval finds its maximum.
+double capsuleTop(const Vec3& p, const Vec3& a, const Vec3& ab, double r2) {
+  const double dx = a.x() - p.x(), dy = a.y() - p.y();
+  const double qa = ab.x() * ab.x() + ab.y() * ab.y();  // rho2(t) = qa t^2 + qb t + qc
+  const double qb = 2.0 * (dx * ab.x() + dy * ab.y());
+  const double qc = dx * dx + dy * dy;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (qa < 1e-18) {  // a vertical segment (or a sphere): the same horizontal distance everywhere
+    return qc <= r2 ? std::max(a.z(), a.z() + ab.z()) + std::sqrt(r2 - qc) : -inf;
+  }
+  const double disc = qb * qb - 4.0 * qa * (qc - r2);
+  if (disc < 0.0) return -inf;
+  const double root = std::sqrt(disc);
+  double lo = std::max(0.0, (-qb - root) / (2.0 * qa)), hi = std::min(1.0, (-qb + root) / (2.0 * qa));
+  if (lo > hi) return -inf;
+  const auto top = [&](double t) { return a.z() + t * ab.z() + std::sqrt(std::max(0.0, r2 - (qa * t * t + qb * t + qc))); };
+  constexpr double kInvPhi = 0.6180339887498949;
+  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+  double f1 = top(x1), f2 = top(x2);
+  for (int it = 0; it < 40; ++it) {  // 0.618^40 = 4e-9 of the interval
+    if (f1 >= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kInvPhi * (hi - lo);
+      f1 = top(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kInvPhi * (hi - lo);
+      f2 = top(x2);
+    }
+  }
+  return std::max({f1, f2, top(lo), top(hi)});
+}
+
 }  // namespace
 
 template <int J>
-SelfFilter<J>::SelfFilter(const Chain<J>& chain, std::vector<SelfFilterSphere> spheres,
-                          const SelfFilterSettings& settings, int capacity)
+SelfFilter<J>::SelfFilter(const Chain<J>& chain, std::vector<SelfFilterPart> parts, const SelfFilterSettings& settings,
+                          int capacity)
     : chain_(chain),
-      spheres_(std::move(spheres)),
-      world_centre_(spheres_.size(), Vec3::Zero()),
-      world_r2_(spheres_.size(), 0.0),
+      parts_(std::move(parts)),
+      world_(parts_.size()),
       settings_(settings),
       history_(std::make_unique<JointHistory<J>>()) {
   labels_.reserve(static_cast<std::size_t>(capacity));
@@ -46,10 +93,10 @@ template <int J>
 int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) {
   labels_.clear();
   posed_ = false;
-  // The robot's spheres at the frame's stamp, and their bounding box (most points are
-  // outside it and cost one comparison).
+  // The robot's parts at the frame's stamp, and their bounding box (most points are outside
+  // it and cost one comparison).
   Vec3 lo = Vec3::Constant(1.0), hi = Vec3::Constant(-1.0);  // empty
-  if (!spheres_.empty()) {
+  if (!parts_.empty()) {
     VecJ q;
     if (history_->empty()) {
       stats_.before_joints.fetch_add(1, std::memory_order_relaxed);
@@ -64,14 +111,20 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
     forwardKinematics(chain_, kin_, q);
     lo = Vec3::Constant(1e300);
     hi = Vec3::Constant(-1e300);
-    for (std::size_t i = 0; i < spheres_.size(); ++i) {
-      const SelfFilterSphere& s = spheres_[i];
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      const SelfFilterPart& s = parts_[i];
       const Pose& frame = s.body < 0 ? kin_.tool : kin_.body[static_cast<std::size_t>(s.body)];
-      world_centre_[i] = frame * s.centre;
+      WorldPart& w = world_[i];
+      w.a = frame * s.a;
+      const Vec3 b = frame * s.b;
+      w.ab = b - w.a;
+      w.ab2 = w.ab.squaredNorm();
       const double r = s.radius + settings_.robot_margin;
-      world_r2_[i] = r * r;
-      lo = lo.cwiseMin(world_centre_[i] - Vec3::Constant(r));
-      hi = hi.cwiseMax(world_centre_[i] + Vec3::Constant(r));
+      w.r2 = r * r;
+      w.lo = w.a.cwiseMin(b) - Vec3::Constant(r);
+      w.hi = w.a.cwiseMax(b) + Vec3::Constant(r);
+      lo = lo.cwiseMin(w.lo);
+      hi = hi.cwiseMax(w.hi);
     }
     posed_ = true;
     posed_lo_ = lo;
@@ -91,8 +144,9 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
     const Vec3& p = in[k];
     PointLabel label = PointLabel::kKept;
     if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) {
-      for (std::size_t i = 0; i < spheres_.size(); ++i) {
-        if ((p - world_centre_[i]).squaredNorm() <= world_r2_[i]) {
+      for (const WorldPart& w : world_) {
+        if ((p.array() >= w.lo.array()).all() && (p.array() <= w.hi.array()).all() &&
+            segmentDistance2(p, w.a, w.ab, w.ab2) <= w.r2) {
           label = PointLabel::kRobot;
           break;
         }
@@ -129,11 +183,12 @@ void SelfFilter<J>::clipShadows(const Vec3* points, int n, float* depth) const {
       continue;
     }
     double h = depth[k];
-    for (std::size_t i = 0; i < spheres_.size(); ++i) {
-      const Vec3& c = world_centre_[i];
-      const double rho2 = (p.x() - c.x()) * (p.x() - c.x()) + (p.y() - c.y()) * (p.y() - c.y());
-      if (rho2 >= world_r2_[i]) continue;
-      const double top = c.z() + std::sqrt(world_r2_[i] - rho2);  // the sphere's surface under p
+    for (const WorldPart& w : world_) {
+      if (p.x() < w.lo.x() || p.x() > w.hi.x() || p.y() < w.lo.y() || p.y() > w.hi.y() || p.z() - h > w.hi.z() ||
+          p.z() < w.lo.z()) {
+        continue;
+      }
+      const double top = capsuleTop(p, w.a, w.ab, w.r2);  // the part's surface under (or at) p
       if (top <= p.z()) h = std::min(h, p.z() - top);
     }
     depth[k] = static_cast<float>(h);

@@ -456,6 +456,13 @@ void snapshotSessionConfig(const std::string& dir, SessionManifest& m) {
   reference("robot", "urdf", "session-robot.urdf");
   reference("model", "file", "session-model.yaml");
   reference("hulls", "links", "session-spheres.yaml");  // a link hull in a file of its own
+  // The self-filter's robot model, named as the simulator looks for the URDF's capsules.
+  if (YAML::Node p = task["perception"]; p.IsMap()) {
+    if (YAML::Node f = p["self_filter"]; f.IsMap() && f["robot_model"] && f["robot_model"].IsScalar()) {
+      copy(resolve(task_dir.string(), f["robot_model"].as<std::string>()), d / "session-robot.capsules.yaml");
+      f["robot_model"] = "session-robot.capsules.yaml";
+    }
+  }
   YAML::Emitter out;
   out << task;
   const std::string task_copy = (d / "session-task.yaml").string();

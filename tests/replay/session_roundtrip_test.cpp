@@ -51,7 +51,7 @@ std::string copySession(const std::string& from, const std::string& name) {
   fs::remove_all(to);
   fs::create_directories(to);
   for (const char* f : firmware::kSessionFiles) {
-    fs::copy_file(fs::path(from) / f, fs::path(to) / f);
+    if (fs::exists(fs::path(from) / f)) fs::copy_file(fs::path(from) / f, fs::path(to) / f);
   }
   // The session holds the configuration it was recorded with (kSessionFiles): a copy replays.
   return to;

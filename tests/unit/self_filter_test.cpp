@@ -5,7 +5,10 @@
 // (>= 99 % of the robot's points, <= 1 % of the rest) are in sim_test.cpp.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../support/robots.hpp"
+#include "ramo/config/arm_capsules.hpp"
 #include "ramo/config/task_loader.hpp"
 #include "ramo/firmware/self_filter.hpp"
 
@@ -42,7 +45,7 @@ class SelfFilterTest : public ::testing::Test {
   void SetUp() override {
     task_ = config::loadTask<SuctionDims>(test::sourcePath("config/tasks/suction_sphere.yaml"));
     ASSERT_FALSE(task_->config.link_hull.empty());
-    for (const collision::LinkSphere& s : task_->config.link_hull) spheres_.push_back({s.body, s.centre, s.radius});
+    for (const collision::LinkSphere& s : task_->config.link_hull) spheres_.push_back(SelfFilterPart::sphere(s.body, s.centre, s.radius));
     ASSERT_TRUE(config::objectSolid(task_->description, settings_.object_solid));  // the sphere of the surface
     settings_.object = true;
     q_ << 0.3, -1.9, 1.9, -1.571, -1.571, 0.0;
@@ -52,10 +55,10 @@ class SelfFilterTest : public ::testing::Test {
   Vec3 sphereAt(const VecJ& q, std::size_t i) {
     ChainData<6> kin;
     forwardKinematics(task_->chain, kin, q);
-    return kin.body[static_cast<std::size_t>(spheres_[i].body)] * spheres_[i].centre;
+    return kin.body[static_cast<std::size_t>(spheres_[i].body)] * spheres_[i].a;
   }
   std::unique_ptr<config::Task<SuctionDims>> task_;
-  std::vector<SelfFilterSphere> spheres_;
+  std::vector<SelfFilterPart> spheres_;
   SelfFilterSettings settings_;
   VecJ q_;
   ObjectSample object_;
@@ -183,6 +186,53 @@ TEST_F(SelfFilterTest, ShadowsReachTheFloorOrTheirDepthAndStopOnTheArm) {
   h.setShadows(ShadowSettings{false});
   ASSERT_EQ(h.publishCloud(in.data(), 4, kMs), collision::CloudBuildStatus::kOk);
   EXPECT_FALSE(h.cloud().hasShadows());
+}
+
+// With the arm's surface model (capsules) the filter removes what lies within the margin of
+// the arm and keeps an obstacle point inside the link hull's room to spare: the controller's
+// link rows then see it at a negative distance, where the hull-sphere filter erased it.
+TEST_F(SelfFilterTest, TheSurfaceModelKeepsAnObstacleInsideTheLinkHull) {
+  const std::vector<config::ArmCapsule> caps =
+      config::loadArmCapsules(test::sourcePath("config/robots/ur10e.capsules.yaml"), task_->chain.description);
+  std::vector<SelfFilterPart> parts;
+  for (const config::ArmCapsule& c : caps) parts.push_back({c.body, c.a, c.b, c.radius});
+  SelfFilter<6> by_model(task_->chain, parts, settings_, 64);
+  SelfFilter<6> by_hull(task_->chain, spheres_, settings_, 64);
+  by_model.recordJoints(0, q_);
+  by_hull.recordJoints(0, q_);
+  ChainData<6> kin;
+  forwardKinematics(task_->chain, kin, q_);
+  // The upper-arm tube: a point on its surface, and one 9 mm off it (outside capsule +
+  // 5 mm margin, inside the 70 mm hull sphere at the tube's middle: 58 + 9 = 67 mm).
+  const config::ArmCapsule* tube = nullptr;
+  for (const config::ArmCapsule& c : caps) {
+    if (c.link == "upper_arm_link" && tube == nullptr) tube = &c;
+  }
+  ASSERT_NE(tube, nullptr);
+  const Pose& frame = kin.body[static_cast<std::size_t>(tube->body)];
+  const Vec3 a = frame * tube->a, b = frame * tube->b;
+  Vec3 side = (b - a).cross(Vec3::UnitZ()).normalized();
+  const Vec3 on_surface = 0.5 * (a + b) + tube->radius * side;
+  const Vec3 in_room = 0.5 * (a + b) + (tube->radius + 0.009) * side;
+  const std::vector<Vec3> in = {on_surface, in_room};
+  std::vector<Vec3> out(in.size());
+  ASSERT_EQ(by_model.apply(in.data(), 2, 0, nullptr, out.data()), 1);
+  EXPECT_EQ(out[0], in_room);
+  EXPECT_EQ(by_hull.apply(in.data(), 2, 0, nullptr, out.data()), 0) << "the hull spheres erase both";
+  // A shadow stops on the tube's top: a point 0.3 m straight over the middle of its axis. The
+  // vertical through an axis point meets the grown tube (radius R) between R and R / cos(tilt)
+  // above it (tilt: the axis against the horizontal), so the depth left lies in between.
+  const Vec3 mid = 0.5 * (a + b);
+  const double R = tube->radius + settings_.robot_margin;
+  const Vec3 axis = (b - a).normalized();
+  const double cos_tilt = std::hypot(axis.x(), axis.y());
+  ASSERT_GT(cos_tilt, 0.2);  // 0.32 at this posture: the bound stays well under 0.3 m
+  const Vec3 over(mid.x(), mid.y(), mid.z() + 0.3);
+  float depth = 1.0f;
+  ASSERT_EQ(by_model.apply(&over, 1, 0, nullptr, out.data()), 1);
+  by_model.clipShadows(&over, 1, &depth);
+  EXPECT_LE(static_cast<double>(depth), 0.3 - R + 1e-6);
+  EXPECT_GE(static_cast<double>(depth), 0.3 - R / cos_tilt - 1e-6);
 }
 
 }  // namespace

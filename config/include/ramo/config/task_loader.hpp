@@ -56,7 +56,11 @@ struct SkinCellDescription {
 /// perception.self_filter (docs/task-format.md, "Self-filter"): what the perception side
 /// removes from each cloud frame before the index is built (firmware/self_filter.hpp).
 struct SelfFilterDescription {
-  bool robot = true;            ///< the link and tool spheres (when the task has a link hull)
+  bool robot = true;            ///< the robot's parts (when the task has a link hull)
+  /// The arm's surface model (a capsules file, arm_capsules.hpp), resolved; empty: the link
+  /// hull's spheres and filter_only stand for the arm.
+  std::string robot_model;
+  int robot_model_line = 0;
   double robot_margin = 0.005;  ///< m around each sphere (see docs/firmware.md, "Self-filter": a wider band hides obstacles)
   bool object = true;           ///< the target object's solid
   bool has_solid = false;       ///< `solid` given in the file (else from the surface)

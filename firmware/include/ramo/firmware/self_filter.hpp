@@ -7,7 +7,12 @@
 ///  - the robot: the arm's joint positions at the frame's stamp (JointHistory, written by
 ///    the cycle every cycle and interpolated between the two states around the stamp; a
 ///    stamp up to `max_joint_lag_ns` after the newest state takes the newest), forward
-///    kinematics, and every point within a link or tool sphere grown by `robot_margin` goes;
+///    kinematics, and every point within one of the robot's parts grown by `robot_margin`
+///    goes. The parts are the arm's surface model (capsules, `robot_model`) and the tool
+///    hull, or without a model the link hull's spheres; a model is the better choice: the
+///    link hull covers the arm with room to spare, and an obstacle pressed into that room
+///    would be removed with the arm's points, so the controller would see it stay at the
+///    margin while it goes in (the A campaigns' arm contacts, session 14);
 ///  - the object: every point within the object's solid (in {obj}) grown by
 ///    `object_margin`, at the newest object pose published before the frame.
 ///
@@ -109,16 +114,17 @@ class JointHistory {
   std::atomic<std::uint64_t> head_{0};
 };
 
-/// A sphere of the robot for the filter: on chain body `body` (0..J; -1: the tool frame),
-/// centre in that frame, m.
-struct SelfFilterSphere {
+/// A part of the robot for the filter: a capsule (segment a-b, radius; a sphere when a == b)
+/// on chain body `body` (0..J; -1: the tool frame), ends in that frame, m.
+struct SelfFilterPart {
   int body = 0;
-  Vec3 centre = Vec3::Zero();
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
   double radius = 0.0;
+  [[nodiscard]] static SelfFilterPart sphere(int body, const Vec3& c, double r) { return {body, c, c, r}; }
 };
 
 struct SelfFilterSettings {
-  double robot_margin = 0.005;   ///< m added to every link and tool sphere
+  double robot_margin = 0.005;   ///< m added to every part of the robot
   bool object = false;           ///< remove the object's points (object_solid is set)
   collision::ConvexObstacle object_solid;  ///< sphere, box, cylinder or capsule; pose = in {obj}
   double object_margin = 0.01;   ///< m added around the object's solid
@@ -143,9 +149,9 @@ template <int J>
 class SelfFilter final : public CloudFilter {
  public:
   using VecJ = Eigen::Matrix<double, J, 1>;
-  /// Start-up: copies the chain and the spheres, allocates the history and the labels for
+  /// Start-up: copies the chain and the parts, allocates the history and the labels for
   /// `capacity` points.
-  SelfFilter(const Chain<J>& chain, std::vector<SelfFilterSphere> spheres, const SelfFilterSettings& settings,
+  SelfFilter(const Chain<J>& chain, std::vector<SelfFilterPart> parts, const SelfFilterSettings& settings,
              int capacity);
 
   /// The cycle, every cycle: the measured joint positions at `now_ns`. Allocation-free.
@@ -153,7 +159,7 @@ class SelfFilter final : public CloudFilter {
 
   /// The perception thread (PerceptionHandoff::publishCloud): see the file comment.
   int apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) override;
-  /// Stops each shadow on top of the robot's spheres (+ margin) at the last filtered frame's
+  /// Stops each shadow on top of the robot's parts (+ margin) at the last filtered frame's
   /// pose; a frame passed unfiltered (no joint state yet) clips nothing.
   void clipShadows(const Vec3* points, int n, float* depth) const override;
 
@@ -162,14 +168,19 @@ class SelfFilter final : public CloudFilter {
   /// reads it between frames for its ground-truth counts). Empty after a dropped frame.
   [[nodiscard]] const std::vector<PointLabel>& lastLabels() const { return labels_; }
   [[nodiscard]] const SelfFilterSettings& settings() const { return settings_; }
-  [[nodiscard]] int sphereCount() const { return static_cast<int>(spheres_.size()); }
+  [[nodiscard]] int partCount() const { return static_cast<int>(parts_.size()); }
 
  private:
   Chain<J> chain_;
   ChainData<J> kin_;
-  std::vector<SelfFilterSphere> spheres_;
-  std::vector<Vec3> world_centre_;
-  std::vector<double> world_r2_;
+  struct WorldPart {
+    Vec3 a, ab;  // segment start and a -> b, base frame
+    double ab2;  // |ab|^2
+    double r2;   // (radius + margin)^2
+    Vec3 lo, hi; // bounds of the grown part
+  };
+  std::vector<SelfFilterPart> parts_;
+  std::vector<WorldPart> world_;
   bool posed_ = false;  // world_centre_ holds the last filtered frame's pose
   Vec3 posed_lo_ = Vec3::Zero(), posed_hi_ = Vec3::Zero();  // their bounds (grown spheres)
   SelfFilterSettings settings_;

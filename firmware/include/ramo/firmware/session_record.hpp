@@ -51,7 +51,8 @@ void writeGzipFile(const std::string& path, std::string_view data, int level = 6
 /// and the copy of the configuration it was recorded with (snapshotSessionConfig).
 inline constexpr const char* kSessionFiles[] = {"session.yaml",      "bus.log.gz",         "perception.bin.gz",
                                                 "golden.txt.gz",     "session-task.yaml",  "session-bus.yaml",
-                                                "session-robot.urdf", "session-model.yaml", "session-spheres.yaml"};
+                                                "session-robot.urdf", "session-model.yaml", "session-spheres.yaml",
+                                                "session-robot.capsules.yaml"};
 /// Removes kSessionFiles from `dir` (absent ones are fine).
 void removeSessionFiles(const std::string& dir);
 

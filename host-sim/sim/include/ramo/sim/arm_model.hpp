@@ -2,22 +2,20 @@
 /// Ground-truth geometry of the arm's links for the simulator's clearance (issue 18): a
 /// capsule (segment + radius) per link part, in the link's frame, read from
 /// `<urdf stem>.capsules.yaml` beside the robot's URDF (docs/scenario-format.md, "Ground
-/// truth"). The controller never sees this model: it is what the plant's arm occupies.
+/// truth"; the reader is config's, arm_capsules.hpp). The controller never avoids this
+/// model: it is what the plant's arm occupies (the self-filter may use it to tell the robot's
+/// own points, perception.self_filter.robot_model).
 
 #include <string>
 #include <vector>
 
+#include "ramo/config/arm_capsules.hpp"
 #include "ramo/core/chain.hpp"
 #include "ramo/sim/scene.hpp"
 
 namespace ramo::sim {
 
-struct ArmCapsule {
-  std::string link;  ///< URDF link name
-  int body = 0;      ///< chain body the link is fixed to
-  Vec3 a, b;         ///< segment ends in the body frame, m
-  double radius = 0.0;
-};
+using config::ArmCapsule;
 
 struct ArmModel {
   std::string file;               ///< where it was read from ("" = none beside the URDF)
