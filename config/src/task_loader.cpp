@@ -113,26 +113,6 @@ class TaskParser : public YamlReader {
     }
   }
 
-  /// perception.shadows: `false`, `true`, or a map {max_depth, floor_z}.
-  void shadows(const YAML::Node& n, ShadowDescription& s) const {
-    s.line = lineOf(n);
-    const std::string w = "perception.shadows";
-    if (n.IsScalar()) {
-      s.enabled = boolean(n, w);
-      return;
-    }
-    if (!n.IsMap()) fail(n, w + " must be true, false or a map {max_depth, floor_z}");
-    allowKeys(n, {"max_depth", "floor_z"}, w);
-    if (n["max_depth"].IsDefined()) {
-      s.max_depth = within(n["max_depth"], w + ".max_depth (m)", 0.0, 2.0,
-                           "what a camera cannot see under a surface in a cell: 0 (no shadows) to 2 m");
-    }
-    if (n["floor_z"].IsDefined()) {
-      s.floor_z = within(n["floor_z"], w + ".floor_z (m)", -5.0, 5.0, "the floor within 5 m of the robot base");
-      s.has_floor = true;
-    }
-  }
-
   /// hulls.links' spheres: a list of {link, centre, radius}.
   void linkSpheres(const YAML::Node& n, const std::string& where, std::vector<LinkSphereDescription>& out) const {
     if (!n.IsSequence() || n.size() == 0) {
@@ -429,10 +409,9 @@ TaskDescription loadTaskDescription(const std::string& path) {
   }
   // perception
   if (const YAML::Node n = root["perception"]; n.IsDefined()) {
-    if (!n.IsMap()) P.fail(n, "perception must be a map with 'self_filter' and/or 'shadows'");
-    P.allowKeys(n, {"self_filter", "shadows"}, "perception");
+    if (!n.IsMap()) P.fail(n, "perception must be a map with 'self_filter'");
+    P.allowKeys(n, {"self_filter"}, "perception");
     if (const YAML::Node f = n["self_filter"]; f.IsDefined()) P.selfFilter(f, d.self_filter);
-    if (const YAML::Node f = n["shadows"]; f.IsDefined()) P.shadows(f, d.shadows);
   }
   return d;
 }

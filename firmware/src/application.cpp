@@ -81,14 +81,6 @@ Application<D>::Application(std::unique_ptr<config::Task<D>> task, const config:
   lower_ = task_->chain.lower;
   upper_ = task_->chain.upper;
   perception_ = std::make_unique<Perception>(options_.perception_max_age_s, options_.cloudMaxAge());
-  {
-    const config::ShadowDescription& sd = task_->description.shadows;
-    ShadowSettings shadows;
-    shadows.enabled = sd.enabled && sd.max_depth > 0.0;
-    shadows.max_depth = sd.max_depth;
-    if (sd.has_floor) shadows.floor_z = sd.floor_z;
-    perception_->setShadows(shadows);
-  }
   makeSelfFilter();
   // Start-up warm-up: one controller step from a plausible state (the middle of the joint
   // ranges, at rest, the task's object pose, the empty cloud), so that the storage and code

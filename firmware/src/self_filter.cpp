@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace ramo::firmware {
 
@@ -35,47 +34,6 @@ double segmentDistance2(const Vec3& p, const Vec3& a, const Vec3& ab, double ab2
   return (p - (a + t * ab)).squaredNorm();
 }
 
-/// The highest z of the grown capsule (segment a + t ab, squared radius r2) on the vertical
-/// line through p's x, y; -inf when the line misses it. The horizontal distance of the line
-/// to the segment's point t is a convex quadratic rho2(t); the capsule's top over t is
-/// z(t) + sqrt(r2 - rho2(t)), concave where rho2 <= r2, so a golden-section search over that
-/// interval finds its maximum.
-double capsuleTop(const Vec3& p, const Vec3& a, const Vec3& ab, double r2) {
-  const double dx = a.x() - p.x(), dy = a.y() - p.y();
-  const double qa = ab.x() * ab.x() + ab.y() * ab.y();  // rho2(t) = qa t^2 + qb t + qc
-  const double qb = 2.0 * (dx * ab.x() + dy * ab.y());
-  const double qc = dx * dx + dy * dy;
-  const double inf = std::numeric_limits<double>::infinity();
-  if (qa < 1e-18) {  // a vertical segment (or a sphere): the same horizontal distance everywhere
-    return qc <= r2 ? std::max(a.z(), a.z() + ab.z()) + std::sqrt(r2 - qc) : -inf;
-  }
-  const double disc = qb * qb - 4.0 * qa * (qc - r2);
-  if (disc < 0.0) return -inf;
-  const double root = std::sqrt(disc);
-  double lo = std::max(0.0, (-qb - root) / (2.0 * qa)), hi = std::min(1.0, (-qb + root) / (2.0 * qa));
-  if (lo > hi) return -inf;
-  const auto top = [&](double t) { return a.z() + t * ab.z() + std::sqrt(std::max(0.0, r2 - (qa * t * t + qb * t + qc))); };
-  constexpr double kInvPhi = 0.6180339887498949;
-  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
-  double f1 = top(x1), f2 = top(x2);
-  for (int it = 0; it < 40; ++it) {  // 0.618^40 = 4e-9 of the interval
-    if (f1 >= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - kInvPhi * (hi - lo);
-      f1 = top(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + kInvPhi * (hi - lo);
-      f2 = top(x2);
-    }
-  }
-  return std::max({f1, f2, top(lo), top(hi)});
-}
-
 }  // namespace
 
 template <int J>
@@ -92,7 +50,6 @@ SelfFilter<J>::SelfFilter(const Chain<J>& chain, std::vector<SelfFilterPart> par
 template <int J>
 int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) {
   labels_.clear();
-  posed_ = false;
   // The robot's parts at the frame's stamp, and their bounding box (most points are outside
   // it and cost one comparison).
   Vec3 lo = Vec3::Constant(1.0), hi = Vec3::Constant(-1.0);  // empty
@@ -126,9 +83,6 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
       lo = lo.cwiseMin(w.lo);
       hi = hi.cwiseMax(w.hi);
     }
-    posed_ = true;
-    posed_lo_ = lo;
-    posed_hi_ = hi;
   }
   Pose solid;  // the object's solid in the base frame
   const bool with_object = settings_.object && object != nullptr;
@@ -170,29 +124,6 @@ int SelfFilter<J>::apply(const Vec3* in, int n, std::int64_t stamp_ns, const Obj
   stats_.removed_robot.fetch_add(robot, std::memory_order_relaxed);
   stats_.removed_object.fetch_add(obj, std::memory_order_relaxed);
   return kept;
-}
-
-template <int J>
-void SelfFilter<J>::clipShadows(const Vec3* points, int n, float* depth) const {
-  if (!posed_) return;
-  for (int k = 0; k < n; ++k) {
-    const Vec3& p = points[k];
-    // Only a point over the robot's bounds (in x, y, and not below them) can shadow it.
-    if (depth[k] <= 0.0f || p.x() < posed_lo_.x() || p.x() > posed_hi_.x() || p.y() < posed_lo_.y() ||
-        p.y() > posed_hi_.y() || p.z() < posed_lo_.z()) {
-      continue;
-    }
-    double h = depth[k];
-    for (const WorldPart& w : world_) {
-      if (p.x() < w.lo.x() || p.x() > w.hi.x() || p.y() < w.lo.y() || p.y() > w.hi.y() || p.z() - h > w.hi.z() ||
-          p.z() < w.lo.z()) {
-        continue;
-      }
-      const double top = capsuleTop(p, w.a, w.ab, w.r2);  // the part's surface under (or at) p
-      if (top <= p.z()) h = std::min(h, p.z() - top);
-    }
-    depth[k] = static_cast<float>(h);
-  }
 }
 
 template class SelfFilter<6>;

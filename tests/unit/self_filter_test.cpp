@@ -5,8 +5,6 @@
 // (>= 99 % of the robot's points, <= 1 % of the rest) are in sim_test.cpp.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "../support/robots.hpp"
 #include "ramo/config/arm_capsules.hpp"
 #include "ramo/config/task_loader.hpp"
@@ -140,54 +138,6 @@ TEST_F(SelfFilterTest, ThePerceptionHandoffBuildsTheIndexFromTheKeptPoints) {
   EXPECT_EQ(h.cloud().stamp(), 0u);
 }
 
-// Occlusion shadows (perception.hpp): each kept point's segment reaches down to the frame's
-// lowest point or max_depth, and stops on top of the robot's spheres at the frame's pose.
-TEST_F(SelfFilterTest, ShadowsReachTheFloorOrTheirDepthAndStopOnTheArm) {
-  SelfFilter<6> f(task_->chain, spheres_, settings_, 256);
-  PerceptionHandoff<256> h;
-  h.setFilter(&f);
-  ShadowSettings sh;
-  sh.max_depth = 0.3;
-  h.setShadows(sh);
-  f.recordJoints(0, q_);
-  // A link sphere's top, and a point 5 cm straight over it (outside the sphere and its margin).
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < spheres_.size(); ++i) {
-    if (spheres_[i].radius > spheres_[k].radius) k = i;
-  }
-  const Vec3 c = sphereAt(q_, k);
-  const double top = c.z() + spheres_[k].radius + settings_.robot_margin;
-  const Vec3 over_arm(c.x(), c.y(), top + 0.05);
-  const Vec3 floor(1.5, 0.0, -0.2);           // the frame's lowest point
-  const Vec3 low(1.5, 0.3, -0.1);             // 0.1 m over the floor
-  const Vec3 high(1.5, 0.6, 0.6);             // 0.8 m over it: max_depth
-  const std::vector<Vec3> in = {over_arm, floor, low, high};
-  ASSERT_EQ(h.publishCloud(in.data(), 4, 0), collision::CloudBuildStatus::kOk);
-  const auto& idx = h.cloud();
-  ASSERT_EQ(idx.size(), 4);
-  ASSERT_TRUE(idx.hasShadows());
-  for (int i = 0; i < idx.size(); ++i) {
-    const Vec3& p = idx.point(i);
-    const double d = idx.shadowDepth(i);
-    if (p == floor) {
-      EXPECT_EQ(d, 0.0);
-    }
-    if (p == low) {
-      EXPECT_NEAR(d, 0.1, 1e-6);
-    }
-    if (p == high) {
-      EXPECT_NEAR(d, 0.3, 1e-6);
-    }
-    if (p == over_arm) {
-      EXPECT_NEAR(d, 0.05, 1e-6) << "stops on the arm, not through it";
-    }
-  }
-  // Disabled: no shadows at all.
-  h.setShadows(ShadowSettings{false});
-  ASSERT_EQ(h.publishCloud(in.data(), 4, kMs), collision::CloudBuildStatus::kOk);
-  EXPECT_FALSE(h.cloud().hasShadows());
-}
-
 // With the arm's surface model (capsules) the filter removes what lies within the margin of
 // the arm and keeps an obstacle point inside the link hull's room to spare: the controller's
 // link rows then see it at a negative distance, where the hull-sphere filter erased it.
@@ -211,7 +161,7 @@ TEST_F(SelfFilterTest, TheSurfaceModelKeepsAnObstacleInsideTheLinkHull) {
   ASSERT_NE(tube, nullptr);
   const Pose& frame = kin.body[static_cast<std::size_t>(tube->body)];
   const Vec3 a = frame * tube->a, b = frame * tube->b;
-  Vec3 side = (b - a).cross(Vec3::UnitZ()).normalized();
+  const Vec3 side = (b - a).cross(Vec3::UnitZ()).normalized();
   const Vec3 on_surface = 0.5 * (a + b) + tube->radius * side;
   const Vec3 in_room = 0.5 * (a + b) + (tube->radius + 0.009) * side;
   const std::vector<Vec3> in = {on_surface, in_room};
@@ -219,20 +169,6 @@ TEST_F(SelfFilterTest, TheSurfaceModelKeepsAnObstacleInsideTheLinkHull) {
   ASSERT_EQ(by_model.apply(in.data(), 2, 0, nullptr, out.data()), 1);
   EXPECT_EQ(out[0], in_room);
   EXPECT_EQ(by_hull.apply(in.data(), 2, 0, nullptr, out.data()), 0) << "the hull spheres erase both";
-  // A shadow stops on the tube's top: a point 0.3 m straight over the middle of its axis. The
-  // vertical through an axis point meets the grown tube (radius R) between R and R / cos(tilt)
-  // above it (tilt: the axis against the horizontal), so the depth left lies in between.
-  const Vec3 mid = 0.5 * (a + b);
-  const double R = tube->radius + settings_.robot_margin;
-  const Vec3 axis = (b - a).normalized();
-  const double cos_tilt = std::hypot(axis.x(), axis.y());
-  ASSERT_GT(cos_tilt, 0.2);  // 0.32 at this posture: the bound stays well under 0.3 m
-  const Vec3 over(mid.x(), mid.y(), mid.z() + 0.3);
-  float depth = 1.0f;
-  ASSERT_EQ(by_model.apply(&over, 1, 0, nullptr, out.data()), 1);
-  by_model.clipShadows(&over, 1, &depth);
-  EXPECT_LE(static_cast<double>(depth), 0.3 - R + 1e-6);
-  EXPECT_GE(static_cast<double>(depth), 0.3 - R / cos_tilt - 1e-6);
 }
 
 }  // namespace

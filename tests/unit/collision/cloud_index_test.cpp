@@ -1,10 +1,7 @@
 // CloudIndex against brute force on seeded random clouds; gradients against finite differences.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
-#include <memory>
 #include <random>
 #include <vector>
 
@@ -169,65 +166,6 @@ TEST(CloudIndex, BatchEqualsSingle) {
     if (f) { EXPECT_EQ(one.point, out[i].point); }
   }
   EXPECT_EQ(found, expect);
-}
-
-// Occlusion shadows: every point stands for the segment p .. p - h z. Against brute force over
-// the segments (random clouds, random depths, some zero), and the point queries unchanged.
-TEST(CloudIndex, ShadowQueriesMatchBruteForceOverSegments) {
-  std::mt19937_64 rng(11);
-  const double scale = 0.5;
-  const std::vector<Vec3> pts = randomCloud(rng, 6000, scale);
-  std::uniform_real_distribution<double> h(-0.05, 0.4);  // negatives count as 0
-  std::vector<float> depth(pts.size());
-  for (auto& d : depth) d = static_cast<float>(h(rng));
-  auto idx = std::make_unique<Index>();
-  ASSERT_EQ(idx->build(pts.data(), static_cast<int>(pts.size()), depth.data()), CloudBuildStatus::kOk);
-  ASSERT_TRUE(idx->hasShadows());
-  auto plain = std::make_unique<Index>();
-  ASSERT_EQ(plain->build(pts.data(), static_cast<int>(pts.size())), CloudBuildStatus::kOk);
-  ASSERT_FALSE(plain->hasShadows());
-  std::uniform_real_distribution<double> u(-1.3 * scale, 1.3 * scale);
-  int found = 0, below = 0;
-  for (int k = 0; k < 3000; ++k) {
-    WorldSphere s;
-    s.centre = Vec3(u(rng), u(rng), u(rng));
-    s.radius = 0.03;
-    const double influence = 0.05;
-    double best = (s.radius + influence) * (s.radius + influence);
-    Vec3 best_point = Vec3::Zero();
-    bool brute_found = false;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const double d = std::max(0.0, static_cast<double>(depth[i]));
-      const Vec3 q(pts[i].x(), pts[i].y(), std::clamp(s.centre.z(), pts[i].z() - d, pts[i].z()));
-      const double d2 = (s.centre - q).squaredNorm();
-      if (d2 < best) {
-        best = d2;
-        best_point = q;
-        brute_found = true;
-      }
-    }
-    Proximity a;
-    ASSERT_EQ(idx->query(s, influence, a, /*shadows=*/true), brute_found) << "query " << k;
-    if (brute_found) {
-      ++found;
-      EXPECT_NEAR(a.distance, std::sqrt(best) - s.radius, 1e-12) << "query " << k;
-      EXPECT_NEAR((a.point - best_point).norm(), 0.0, 1e-9) << "query " << k;
-      if (a.point.z() < s.centre.z() - 1e-9 || a.point.z() > s.centre.z() + 1e-9) continue;
-      ++below;  // the nearest point lies inside a segment, level with the centre
-      EXPECT_NEAR(a.gradient.z(), 0.0, 1e-12);
-    }
-    // Without shadows: the points alone, on the same index and on one built without depths.
-    Proximity p, q;
-    ASSERT_EQ(idx->query(s, influence, p), plain->query(s, influence, q));
-    if (p.found) {
-      EXPECT_EQ(p.distance, q.distance);
-    }
-    if (p.found && a.found) {
-      EXPECT_LE(a.distance, p.distance + 1e-15);
-    }
-  }
-  EXPECT_GT(found, 300);
-  EXPECT_GT(below, 50) << "some queries must find a segment's side, not its end";
 }
 
 TEST(CloudIndexExchange, HandsOverPublishedSlotsOnly) {

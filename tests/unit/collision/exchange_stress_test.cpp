@@ -51,7 +51,7 @@ TEST(CloudIndexExchangeStress, ConsumerNeverSeesAHalfBuiltIndex) {
     if (g < last || idx.size() != pointsOf(g)) consistent = false;
     // Every stored point belongs to generation g, and a query works on it.
     for (int i = 0; i < idx.size(); i += 37) {
-      const Vec3& p = idx.point(i);
+      const Vec3& p = idx.points()[i];
       if (p.x() != static_cast<double>(g) || p.z() != -static_cast<double>(g)) consistent = false;
     }
     Vec3 q;

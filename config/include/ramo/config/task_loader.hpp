@@ -70,16 +70,6 @@ struct SelfFilterDescription {
   int line = 0;                 ///< of perception.self_filter (0: not in the file)
 };
 
-/// perception.shadows (docs/task-format.md, "Occlusion shadows"): each cloud point stands for
-/// the segment under it, which the link spheres keep off (firmware/perception.hpp).
-struct ShadowDescription {
-  bool enabled = true;
-  double max_depth = 0.3;  ///< m
-  bool has_floor = false;  ///< floor_z given (else each frame's lowest point)
-  double floor_z = 0.0;    ///< m, base frame
-  int line = 0;            ///< of perception.shadows (0: not in the file)
-};
-
 /// The task file with every count still dynamic (what the file says).
 struct TaskDescription {
   std::string file;
@@ -119,7 +109,6 @@ struct TaskDescription {
   std::vector<SkinCellDescription> skin;
   int skin_line = 0;
   SelfFilterDescription self_filter;
-  ShadowDescription shadows;
   TaskManifoldDescription manifold;
 };
 

@@ -8,12 +8,9 @@
 /// avoids what an old cloud showed does not avoid what moved since. No cloud yet is stale.
 /// Stamps are ns on the application's cycle clock.
 
-#include <algorithm>
 #include <array>
 #include <atomic>
-#include <cmath>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -65,27 +62,6 @@ class CloudFilter {
   /// Writes the points of in[0..n) to keep into out (room for n) and returns their count, or
   /// -1 to drop the frame. `object`: the newest object pose published before it, or null.
   virtual int apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) = 0;
-  /// Shortens the occlusion shadows depth[0..n) of points[0..n) (the points the last apply()
-  /// kept) where they meet the robot at that frame's pose: a point over the arm shadows the
-  /// space between it and the arm, never the arm itself. Default: nothing to clip.
-  virtual void clipShadows(const Vec3* points, int n, float* depth) const {
-    (void)points;
-    (void)n;
-    (void)depth;
-  }
-};
-
-/// Occlusion shadows (core/collision/cloud_index.hpp): a camera over the cell sees the top of
-/// a box, not the box; each point then stands for the segment under it, down to the floor or
-/// `max_depth`, stopped on top of the robot (CloudFilter::clipShadows). The link spheres keep
-/// off those segments, so an arm does not rise into the unseen underside of what it passes
-/// under. Task file: `perception.shadows` (docs/task-format.md).
-struct ShadowSettings {
-  bool enabled = true;
-  double max_depth = 0.3;  ///< m below each point at most
-  /// m, base frame: where shadows end. NaN: at each frame's lowest point (the table or floor
-  /// the camera sees).
-  double floor_z = std::numeric_limits<double>::quiet_NaN();
 };
 
 template <int CloudCapacity>
@@ -111,13 +87,6 @@ class PerceptionHandoff {
     filter_ = filter;
     filtered_.assign(filter != nullptr ? static_cast<std::size_t>(CloudCapacity) : 0u, Vec3::Zero());
   }
-  /// Start-up: the occlusion shadows of every cloud published from now on (disabled: none).
-  /// Allocates the depths' buffer.
-  void setShadows(const ShadowSettings& s) {
-    shadows_ = s;
-    depth_.assign(s.enabled ? static_cast<std::size_t>(CloudCapacity) : 0u, 0.0f);
-  }
-  [[nodiscard]] const ShadowSettings& shadows() const { return shadows_; }
   /// Filters points[0..n) (setFilter), builds the index off the cycle and publishes it
   /// (O(n log n)). kDropped: the filter dropped the frame, the last index stays.
   [[nodiscard]] collision::CloudBuildStatus publishCloud(const Vec3* points, int n, std::int64_t stamp_ns) {
@@ -158,29 +127,10 @@ class PerceptionHandoff {
  private:
   collision::CloudBuildStatus build(const Vec3* points, int n, std::int64_t stamp_ns) {
     Index& back = exchange_->back();
-    const float* depth = shadowDepths(points, n) ? depth_.data() : nullptr;
-    const collision::CloudBuildStatus st = back.build(points, n, depth);
+    const collision::CloudBuildStatus st = back.build(points, n);
     back.setStamp(static_cast<std::uint64_t>(stamp_ns));
     exchange_->publish();
     return st;
-  }
-
-  /// The shadows' depths of points[0..n) into depth_; false when there are none to give.
-  bool shadowDepths(const Vec3* points, int n) {
-    if (!shadows_.enabled || n <= 0 || n > CloudCapacity) return false;
-    double floor = shadows_.floor_z;
-    if (!std::isfinite(floor)) {
-      floor = std::numeric_limits<double>::infinity();
-      for (int i = 0; i < n; ++i) {
-        if (points[i].allFinite()) floor = std::min(floor, points[i].z());
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      const double h = std::clamp(points[i].z() - floor, 0.0, shadows_.max_depth);
-      depth_[static_cast<std::size_t>(i)] = std::isfinite(h) ? static_cast<float>(h) : 0.0f;
-    }
-    if (filter_ != nullptr) filter_->clipShadows(points, n, depth_.data());
-    return true;
   }
 
   std::unique_ptr<Exchange> exchange_;
@@ -188,8 +138,6 @@ class PerceptionHandoff {
   // producer side only
   CloudFilter* filter_ = nullptr;
   std::vector<Vec3> filtered_;
-  ShadowSettings shadows_{false};
-  std::vector<float> depth_;
   ObjectSample producer_object_;
   bool has_producer_object_ = false;
   double max_age_s_;

@@ -159,9 +159,6 @@ class SelfFilter final : public CloudFilter {
 
   /// The perception thread (PerceptionHandoff::publishCloud): see the file comment.
   int apply(const Vec3* in, int n, std::int64_t stamp_ns, const ObjectSample* object, Vec3* out) override;
-  /// Stops each shadow on top of the robot's parts (+ margin) at the last filtered frame's
-  /// pose; a frame passed unfiltered (no joint state yet) clips nothing.
-  void clipShadows(const Vec3* points, int n, float* depth) const override;
 
   [[nodiscard]] const SelfFilterStats& stats() const { return stats_; }
   /// Per point of the last frame apply() filtered (the perception thread's; the simulator
@@ -181,8 +178,6 @@ class SelfFilter final : public CloudFilter {
   };
   std::vector<SelfFilterPart> parts_;
   std::vector<WorldPart> world_;
-  bool posed_ = false;  // world_centre_ holds the last filtered frame's pose
-  Vec3 posed_lo_ = Vec3::Zero(), posed_hi_ = Vec3::Zero();  // their bounds (grown spheres)
   SelfFilterSettings settings_;
   std::unique_ptr<JointHistory<J>> history_;
   std::vector<PointLabel> labels_;

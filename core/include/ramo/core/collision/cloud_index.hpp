@@ -10,16 +10,6 @@
 /// whose cells are mostly empty space. Storage for `Capacity` points is allocated once
 /// by the constructor; build() and every query then allocate nothing and never throw.
 ///
-/// **Occlusion shadows** (optional, per point). A camera sees surfaces, not volumes: behind a
-/// seen point (for a camera over the cell, below it) may be more of the same solid, which the
-/// cloud does not show. A depth h >= 0 per point makes the point stand for the vertical segment
-/// from p down to p - h z; a query with `shadows` set measures to the segments (the nearest
-/// point on the nearest segment), one without to the points alone. The controller's link
-/// spheres use the shadows (a link rising under a box held over it, issue 18), the tool and
-/// trajectory hulls the points; the perception side sets the depths (PerceptionHandoff,
-/// ShadowSettings). Every node also keeps the lowest z of its segments, so both kinds of query
-/// prune as tightly as before.
-///
 /// `CloudIndexExchange<Capacity>` hands indexes from a builder thread to the control
 /// thread without locks (triple buffer): the builder fills the back slot and publishes it
 /// with one atomic exchange (release); the control thread picks up the newest published
@@ -48,15 +38,13 @@ class CloudIndex {
 
   /// Allocates the storage (start-up only).
   CloudIndex()
-      : points_(std::make_unique<Entry[]>(static_cast<std::size_t>(Capacity))), boxes_(std::make_unique<Box[]>(kMaxNodes)) {}
+      : points_(std::make_unique<Vec3[]>(static_cast<std::size_t>(Capacity))), boxes_(std::make_unique<Box[]>(kMaxNodes)) {}
   CloudIndex(const CloudIndex&) = delete;
   CloudIndex& operator=(const CloudIndex&) = delete;
 
   /// Copies the finite points among points[0..n) into the index and builds the tree.
   /// Non-finite points are skipped and counted (skipped()). O(n log n), no allocation.
-  /// `shadow_depth` (null: none): per input point, the depth h of its occlusion shadow (m;
-  /// a negative or non-finite depth counts as 0).
-  [[nodiscard]] CloudBuildStatus build(const Vec3* points, int n, const float* shadow_depth = nullptr);
+  [[nodiscard]] CloudBuildStatus build(const Vec3* points, int n);
 
   [[nodiscard]] int size() const { return size_; }
   [[nodiscard]] int skipped() const { return skipped_; }
@@ -66,12 +54,8 @@ class CloudIndex {
   /// Axis-aligned bounds of the points (m); meaningless when size() == 0.
   [[nodiscard]] const Vec3& boundsMin() const { return bmin_; }
   [[nodiscard]] const Vec3& boundsMax() const { return bmax_; }
-  /// Stored point i (tree order), 0 <= i < size().
-  [[nodiscard]] const Vec3& point(int i) const { return points_[static_cast<std::size_t>(i)].p; }
-  /// Its shadow depth (m; 0 without shadows).
-  [[nodiscard]] double shadowDepth(int i) const { return points_[static_cast<std::size_t>(i)].depth; }
-  /// True when build() was given shadow depths and at least one is > 0.
-  [[nodiscard]] bool hasShadows() const { return has_shadows_; }
+  /// The stored points (in tree order), size() of them.
+  [[nodiscard]] const Vec3* points() const { return points_.get(); }
 
   /// Nearest stored point to `c` strictly closer than `max_dist` (m). Returns false when
   /// there is none; otherwise writes the point and its squared distance.
@@ -80,9 +64,7 @@ class CloudIndex {
   /// Distance of a sphere to the cloud (eq. 21): the nearest point p with
   /// ||c - p|| - r < influence (m); d = ||c - p|| - r, dd/dc = (c - p)/||c - p||.
   /// When c coincides with p (||c - p|| < 1e-12 m) the gradient is +z and `degenerate` is set.
-  /// `shadows`: to the points' occlusion shadows (the file comment), p the nearest point of
-  /// the nearest segment.
-  [[nodiscard]] bool query(const WorldSphere& s, double influence, Proximity& out, bool shadows = false) const;
+  [[nodiscard]] bool query(const WorldSphere& s, double influence, Proximity& out) const;
 
   /// query() for spheres[0..n); returns how many were found. Hull spheres are usually
   /// next to each other, so each search starts from the previous sphere's nearest point
@@ -98,60 +80,42 @@ class CloudIndex {
   static constexpr int kMaxDepth = maxDepth();
   static constexpr std::size_t kMaxNodes = (std::size_t{2} << kMaxDepth) - 1;  // complete tree of depth kMaxDepth
 
-  struct Entry {
-    Vec3 p;
-    double depth;  // occlusion shadow: the segment p .. p - depth z
-  };
   struct Box {
     Vec3 lo, hi;
-    double shadow_lo_z;  // lowest z of the node's shadow segments (<= lo.z())
   };
   struct Best {
     double d2;
     int index;
   };
 
-  template <bool Shadows>
   static double boxDistance2(const Box& b, const Vec3& q) {
     double d2 = 0.0;
     for (int i = 0; i < 3; ++i) {
-      const double lo = (Shadows && i == 2) ? b.shadow_lo_z : b.lo[i];
-      const double d = std::max(std::max(lo - q[i], q[i] - b.hi[i]), 0.0);
+      const double d = std::max(std::max(b.lo[i] - q[i], q[i] - b.hi[i]), 0.0);
       d2 += d * d;
     }
     return d2;
   }
-  /// The nearest point to q of entry e: the point, or with Shadows of its segment.
-  template <bool Shadows>
-  static Vec3 closestOf(const Entry& e, const Vec3& q) {
-    if (!Shadows) return e.p;
-    return {e.p.x(), e.p.y(), std::clamp(q.z(), e.p.z() - e.depth, e.p.z())};
-  }
-  template <bool Shadows>
   [[nodiscard]] int nearestIndex(const Vec3& c, double max_dist, int hint, double& dist2) const;
-  template <bool Shadows>
   [[nodiscard]] bool sphereResult(const WorldSphere& s, int index, double d2, Proximity& out) const;
   void buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax);
-  template <bool Shadows>
   void searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Best& best) const;
 
-  std::unique_ptr<Entry[]> points_;
+  std::unique_ptr<Vec3[]> points_;
   std::unique_ptr<Box[]> boxes_;  // per node, tight bounds of its points
   int size_ = 0;
   int skipped_ = 0;
   int depth_ = 0;
-  bool has_shadows_ = false;
   std::uint64_t stamp_ = 0;
   Vec3 bmin_ = Vec3::Zero();
   Vec3 bmax_ = Vec3::Zero();
 };
 
 template <int Capacity>
-CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n, const float* shadow_depth) {
+CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n) {
   int m = 0;
   int skipped = 0;
   size_ = 0;
-  has_shadows_ = false;
   for (int i = 0; i < n; ++i) {
     const Vec3& p = points[i];
     if (!p.allFinite()) {
@@ -162,20 +126,17 @@ CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n, const fl
       skipped_ = skipped;
       return CloudBuildStatus::kOverCapacity;
     }
-    const double h = shadow_depth != nullptr ? static_cast<double>(shadow_depth[i]) : 0.0;
-    const double depth = h > 0.0 && std::isfinite(h) ? h : 0.0;  // NaN and negative: 0
-    has_shadows_ = has_shadows_ || depth > 0.0;
-    points_[static_cast<std::size_t>(m++)] = Entry{p, depth};
+    points_[static_cast<std::size_t>(m++)] = p;
   }
   skipped_ = skipped;
   depth_ = 0;
   while ((m + (1 << depth_) - 1) / (1 << depth_) > kLeafSize) ++depth_;
   if (m > 0) {
-    bmin_ = points_[0].p;
-    bmax_ = points_[0].p;
+    bmin_ = points_[0];
+    bmax_ = points_[0];
     for (int i = 1; i < m; ++i) {
-      bmin_ = bmin_.cwiseMin(points_[static_cast<std::size_t>(i)].p);
-      bmax_ = bmax_.cwiseMax(points_[static_cast<std::size_t>(i)].p);
+      bmin_ = bmin_.cwiseMin(points_[static_cast<std::size_t>(i)]);
+      bmax_ = bmax_.cwiseMax(points_[static_cast<std::size_t>(i)]);
     }
     buildNode(0, 0, 0, m, bmin_, bmax_);
   }
@@ -185,16 +146,14 @@ CloudBuildStatus CloudIndex<Capacity>::build(const Vec3* points, int n, const fl
 
 template <int Capacity>
 void CloudIndex<Capacity>::buildNode(std::size_t node, int depth, int lo, int hi, Vec3 cmin, Vec3 cmax) {
-  Entry* base = points_.get();
+  Vec3* base = points_.get();
   Box& box = boxes_[node];
   if (depth == depth_) {
-    box.lo = base[lo].p;
-    box.hi = base[lo].p;
-    box.shadow_lo_z = base[lo].p.z() - base[lo].depth;
+    box.lo = base[lo];
+    box.hi = base[lo];
     for (int i = lo + 1; i < hi; ++i) {
-      box.lo = box.lo.cwiseMin(base[i].p);
-      box.hi = box.hi.cwiseMax(base[i].p);
-      box.shadow_lo_z = std::min(box.shadow_lo_z, base[i].p.z() - base[i].depth);
+      box.lo = box.lo.cwiseMin(base[i]);
+      box.hi = box.hi.cwiseMax(base[i]);
     }
     return;
   }
@@ -204,8 +163,8 @@ void CloudIndex<Capacity>::buildNode(std::size_t node, int depth, int lo, int hi
   if (ext.z() > ext[axis]) axis = 2;
   const int mid = lo + (hi - lo) / 2;
   std::nth_element(base + lo, base + mid, base + hi,
-                   [axis](const Entry& a, const Entry& b) { return a.p[axis] < b.p[axis]; });
-  const double s = base[mid].p[axis];
+                   [axis](const Vec3& a, const Vec3& b) { return a[axis] < b[axis]; });
+  const double s = base[mid][axis];
   Vec3 lmax = cmax;
   lmax[axis] = s;
   Vec3 rmin = cmin;
@@ -216,16 +175,14 @@ void CloudIndex<Capacity>::buildNode(std::size_t node, int depth, int lo, int hi
   const Box& r = boxes_[2 * node + 2];
   box.lo = l.lo.cwiseMin(r.lo);
   box.hi = l.hi.cwiseMax(r.hi);
-  box.shadow_lo_z = std::min(l.shadow_lo_z, r.shadow_lo_z);
 }
 
 template <int Capacity>
-template <bool Shadows>
 void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int hi, const Vec3& q, Best& best) const {
   if (depth == depth_) {
-    const Entry* p = points_.get();
+    const Vec3* p = points_.get();
     for (int i = lo; i < hi; ++i) {
-      const Vec3 x = closestOf<Shadows>(p[static_cast<std::size_t>(i)], q);
+      const Vec3& x = p[static_cast<std::size_t>(i)];
       const double dx = q.x() - x.x(), dy = q.y() - x.y(), dz = q.z() - x.z();
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 < best.d2) {
@@ -237,46 +194,44 @@ void CloudIndex<Capacity>::searchNode(std::size_t node, int depth, int lo, int h
   }
   const int mid = lo + (hi - lo) / 2;
   const std::size_t l = 2 * node + 1, r = 2 * node + 2;
-  const double dl = boxDistance2<Shadows>(boxes_[l], q);
-  const double dr = boxDistance2<Shadows>(boxes_[r], q);
+  const double dl = boxDistance2(boxes_[l], q);
+  const double dr = boxDistance2(boxes_[r], q);
   if (dl <= dr) {
-    if (dl < best.d2) searchNode<Shadows>(l, depth + 1, lo, mid, q, best);
-    if (dr < best.d2) searchNode<Shadows>(r, depth + 1, mid, hi, q, best);
+    if (dl < best.d2) searchNode(l, depth + 1, lo, mid, q, best);
+    if (dr < best.d2) searchNode(r, depth + 1, mid, hi, q, best);
   } else {
-    if (dr < best.d2) searchNode<Shadows>(r, depth + 1, mid, hi, q, best);
-    if (dl < best.d2) searchNode<Shadows>(l, depth + 1, lo, mid, q, best);
+    if (dr < best.d2) searchNode(r, depth + 1, mid, hi, q, best);
+    if (dl < best.d2) searchNode(l, depth + 1, lo, mid, q, best);
   }
 }
 
 template <int Capacity>
-template <bool Shadows>
 int CloudIndex<Capacity>::nearestIndex(const Vec3& c, double max_dist, int hint, double& dist2) const {
   if (size_ == 0 || !(max_dist > 0.0)) return -1;
   Best best{max_dist * max_dist, -1};
-  if (!(boxDistance2<Shadows>(boxes_[0], c) < best.d2)) return -1;
+  if (!(boxDistance2(boxes_[0], c) < best.d2)) return -1;
   if (hint >= 0) {
-    const double h2 = (c - closestOf<Shadows>(points_[static_cast<std::size_t>(hint)], c)).squaredNorm();
+    const double h2 = (c - points_[static_cast<std::size_t>(hint)]).squaredNorm();
     if (h2 < best.d2) best = Best{h2, hint};
   }
-  searchNode<Shadows>(0, 0, 0, size_, c, best);
+  searchNode(0, 0, 0, size_, c, best);
   dist2 = best.d2;
   return best.index;
 }
 
 template <int Capacity>
 bool CloudIndex<Capacity>::nearest(const Vec3& c, double max_dist, Vec3& point, double& dist2) const {
-  const int i = nearestIndex<false>(c, max_dist, -1, dist2);
+  const int i = nearestIndex(c, max_dist, -1, dist2);
   if (i < 0) return false;
-  point = points_[static_cast<std::size_t>(i)].p;
+  point = points_[static_cast<std::size_t>(i)];
   return true;
 }
 
 template <int Capacity>
-template <bool Shadows>
 bool CloudIndex<Capacity>::sphereResult(const WorldSphere& s, int index, double d2, Proximity& out) const {
   out.found = index >= 0;
   if (!out.found) return false;
-  out.point = closestOf<Shadows>(points_[static_cast<std::size_t>(index)], s.centre);
+  out.point = points_[static_cast<std::size_t>(index)];
   const double n = std::sqrt(d2);
   out.distance = n - s.radius;
   out.degenerate = !(n >= 1e-12);
@@ -285,14 +240,10 @@ bool CloudIndex<Capacity>::sphereResult(const WorldSphere& s, int index, double 
 }
 
 template <int Capacity>
-bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximity& out, bool shadows) const {
+bool CloudIndex<Capacity>::query(const WorldSphere& s, double influence, Proximity& out) const {
   double d2 = 0.0;
-  if (shadows && has_shadows_) {
-    const int i = nearestIndex<true>(s.centre, s.radius + influence, -1, d2);
-    return sphereResult<true>(s, i, d2, out);
-  }
-  const int i = nearestIndex<false>(s.centre, s.radius + influence, -1, d2);
-  return sphereResult<false>(s, i, d2, out);
+  const int i = nearestIndex(s.centre, s.radius + influence, -1, d2);
+  return sphereResult(s, i, d2, out);
 }
 
 template <int Capacity>
@@ -301,8 +252,8 @@ int CloudIndex<Capacity>::queryBatch(const WorldSphere* spheres, int n, double i
   int hint = -1;
   for (int k = 0; k < n; ++k) {
     double d2 = 0.0;
-    const int i = nearestIndex<false>(spheres[k].centre, spheres[k].radius + influence, hint, d2);
-    if (sphereResult<false>(spheres[k], i, d2, out[k])) {
+    const int i = nearestIndex(spheres[k].centre, spheres[k].radius + influence, hint, d2);
+    if (sphereResult(spheres[k], i, d2, out[k])) {
       ++found;
       hint = i;
     }

@@ -263,10 +263,7 @@ void Controller<D>::collectArmSphere(const Inputs& in, int body, const collision
   RowV row;
   Eigen::Matrix<double, 1, kJ> rj;
   collision::Proximity prox;
-  // Link spheres measure to the points' occlusion shadows (cloud_index.hpp): the volume a
-  // camera cannot see under a seen surface may be solid (issue 18: the upper arm rising
-  // under a box held over it). The tool's spheres keep the seen surfaces, as the paper.
-  const bool near = in.cloud != nullptr && in.cloud->query(ws, reach, prox, /*shadows=*/body < kJ);
+  const bool near = in.cloud != nullptr && in.cloud->query(ws, reach, prox);
   const double rate = trackSphere(track, in, ws, near ? &prox : nullptr);
   if (near) {
     collision::distanceRowJoints(kin_, chain_, body, ws.centre, prox.gradient, rj);
