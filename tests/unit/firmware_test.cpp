@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "firmware_rig.hpp"
+#include "ramo/config/arm_capsules.hpp"
 #include "ramo/core/controller/safe_stop.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/signals.hpp"
@@ -29,6 +30,22 @@ TEST(Firmware, IkPutsTheCupAboveTheLearnedStartPointingDown) {
   forwardKinematics(rig.app->task().chain, d, rig.q0);
   EXPECT_LT((d.tool.p - Vec3(0.21, -0.21, 0.56)).norm(), 1e-6);
   EXPECT_LT((d.tool.R.col(2) - Vec3(0.0, 0.0, -1.0)).norm(), 1e-6);
+}
+
+// The shipped task names the arm's surface model: the self-filter removes the robot by its 8
+// capsules and the tool hull, not by the link hull's 33 spheres (self_filter.hpp), and a task
+// without the key keeps the link hull (and filter_only) as before.
+TEST(Firmware, TheSelfFilterUsesTheArmsSurfaceModelWhereTheTaskNamesIt) {
+  test::FirmwareRig rig;
+  const auto& task = rig.app->task();
+  ASSERT_FALSE(task.description.self_filter.robot_model.empty());
+  const auto capsules = config::loadArmCapsules(task.description.self_filter.robot_model, task.chain.description);
+  ASSERT_NE(rig.app->selfFilter(), nullptr);
+  EXPECT_EQ(rig.app->selfFilter()->partCount(), static_cast<int>(capsules.size()) + task.config.tool_hull.count);
+  test::FirmwareRig by_hull({}, nullptr, [](config::Task<SuctionDims>& t) { t.description.self_filter.robot_model.clear(); });
+  const auto& th = by_hull.app->task();
+  EXPECT_EQ(by_hull.app->selfFilter()->partCount(), static_cast<int>(th.config.link_hull.size() + th.description.filter_spheres.size()) +
+                                                        th.config.tool_hull.count);
 }
 
 TEST(Firmware, EnablesEveryDriveReachesApproachAndCommandsMotion) {
