@@ -68,6 +68,24 @@ if(RAMO_TEST_PCH)
   endif()
 endif()
 
+# Start the long tests first (issue 20): `ctest -j` starts ready tests in descending COST, and
+# CI's clean clone has no Testing/Temporary/CTestCostData.txt, so every test has COST 0 and they
+# start in definition order. This was tried and reverted once (12ac288) while the stages were
+# packed; with the reduced work above the aarch64 stage is ~180 s of which test_firmware alone
+# is ~135 s (measured with cost data, so it started first): started in definition order (#18
+# of 51) it would end after the rest. Seconds under qemu (test_sim, test_campaign: under
+# ASan), measured after the reduction; only the order matters. A developer's rerun uses its
+# own cost data instead.
+set(_ramo_test_cost_test_firmware 135)
+set(_ramo_test_cost_test_sim 125)
+set(_ramo_test_cost_test_controller_adversarial 50)
+set(_ramo_test_cost_test_campaign 35)
+set(_ramo_test_cost_test_property_qp 30)
+set(_ramo_test_cost_test_controller 28)
+set(_ramo_test_cost_test_alloc_adversarial 20)
+set(_ramo_test_cost_test_safe_stop_property 20)
+set(_ramo_test_cost_test_qp 17)
+
 # ramo_add_test(name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [NO_PCH])
 # NO_PCH: compile without the shared PCH. GCC 12 at -O3 gives false -Wstringop-overflow /
 # -Warray-bounds errors inside libstdc++'s std::string::assign (tests/support/chains.hpp,
@@ -93,12 +111,34 @@ function(ramo_add_test name)
     endif()
   endif()
   add_test(NAME ${name} COMMAND ${name})
+  if(DEFINED _ramo_test_cost_${name})
+    set_tests_properties(${name} PROPERTIES COST ${_ramo_test_cost_${name}})
+  endif()
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
     foreach(_label IN LISTS T_LABELS)
       set_property(GLOBAL APPEND PROPERTY RAMO_TESTS_${_label} ${name})
     endforeach()
   endif()
+endfunction()
+
+# Reduced work under ASan/UBSan and qemu (issue 20): there a cycle costs ~10-50x its release
+# time, and the few tests that repeat the same code path hundreds of times (random trials,
+# fault offsets, QP problems) dominated the asan and aarch64 stages. ramo_test_reduced_work(t)
+# gives target t RAMO_TEST_REDUCED_WORK=1 in those builds, 0 elsewhere; the test reads it
+# through tests/support/reduced_work.hpp and runs a prefix of the same seeded sequence (the
+# same code paths, every check still live), while the release build runs the full count.
+# Each use says beside it what the release build still checks in full. Only the targets that
+# use it get the definition (it is not in the shared PCH, which does not use it).
+if(RAMO_SANITIZED OR CMAKE_CROSSCOMPILING)
+  set(RAMO_TEST_REDUCED_WORK 1)
+else()
+  set(RAMO_TEST_REDUCED_WORK 0)
+endif()
+function(ramo_test_reduced_work)
+  foreach(_t IN LISTS ARGN)
+    target_compile_definitions(${_t} PRIVATE RAMO_TEST_REDUCED_WORK=${RAMO_TEST_REDUCED_WORK})
+  endforeach()
 endfunction()
 
 # The cross build's emulator for the cmake -P drivers (expect_exit_code.cmake,

@@ -7,6 +7,7 @@
 
 #include "ramo/core/qp/qp.hpp"
 #include "support/qp_kkt.hpp"
+#include "support/reduced_work.hpp"
 
 namespace ramo {
 namespace {
@@ -45,7 +46,11 @@ TEST(QpProperty, KktResidualsOnTenThousandControllerLikeProblems) {
   double worst_diff = 0.0;
   long total_iter = 0;
   int explicit_j = 0;  // solves that formed J = L^-T Q explicitly (the op list's fallback)
-  constexpr int kProblems = 10000;
+  // Under asan / qemu (test::kReducedWork) the first 2 000 problems of the same seeded
+  // sequence: each problem re-runs the same solver paths (warm and cold, op list and explicit
+  // J, both checked below), and there a solve costs ~10-30x its release time. The release
+  // build still solves and checks all 10 000.
+  constexpr int kProblems = test::fullOrReduced(10000, 2000);
   for (int k = 0; k < kProblems; ++k) {
     const test::RandomQpShape shape = randomShape(rng);
     ASSERT_GE(shape.n_dense + shape.n_slack, 20);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/controller_fixture.hpp"
+#include "../support/reduced_work.hpp"
 
 namespace ramo {
 namespace {
@@ -106,7 +107,10 @@ TEST(Controller, ReachesTheManifoldFromRandomStarts) {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> dq(-0.25, 0.25), dp(-0.08, 0.08), yaw(-3.0, 3.0);
   int reached = 0;
-  for (int trial = 0; trial < 100; ++trial) {
+  // Under asan / qemu (test::kReducedWork) the first 25 starts of the same seeded sequence,
+  // each a full 12 s approach with every check below; the release build still runs all 100.
+  constexpr int kTrials = test::fullOrReduced(100, 25);
+  for (int trial = 0; trial < kTrials; ++trial) {
     VecJ q = test::nominalQ();
     for (int j = 0; j < 6; ++j) q[j] += dq(rng);
     const Pose object = test::objectBelowTool(c->chain(), q, Vec3(dp(rng), dp(rng), 0.5 * dp(rng)), yaw(rng));
@@ -125,7 +129,7 @@ TEST(Controller, ReachesTheManifoldFromRandomStarts) {
     EXPECT_TRUE(manifold::insideBounds(c->manifold(), SuctionController::ChiAm(am), 1e-6)) << "trial " << trial;
     reached += r.reached ? 1 : 0;
   }
-  EXPECT_EQ(reached, 100);
+  EXPECT_EQ(reached, kTrials);
 }
 
 TEST(Controller, AvoidsAStaticSphereOnThePathAndStillReachesTheGoal) {

@@ -5,6 +5,7 @@
 if(TARGET ramo_firmware)
   ramo_add_test(test_firmware SOURCES ${CMAKE_CURRENT_LIST_DIR}/firmware_test.cpp LIBS ramo::firmware ramo::plant LABELS unit)
   target_include_directories(test_firmware PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  ramo_test_reduced_work(test_firmware)  # FirmwareLimits: 2 of the 6 fault offsets under asan / qemu
   ramo_add_test(test_self_filter SOURCES ${CMAKE_CURRENT_LIST_DIR}/self_filter_test.cpp LIBS ramo::firmware LABELS unit)
   add_test(NAME cli_firmware_bad_args COMMAND ramo-firmware --bogus)
   set_tests_properties(cli_firmware_bad_args PROPERTIES LABELS unit WILL_FAIL ON)

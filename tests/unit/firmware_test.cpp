@@ -6,8 +6,10 @@
 #include <csignal>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "firmware_rig.hpp"
+#include "reduced_work.hpp"
 #include "ramo/core/controller/safe_stop.hpp"
 #include "ramo/firmware/replay.hpp"
 #include "ramo/firmware/signals.hpp"
@@ -275,6 +277,13 @@ ElbowRun runElbowAtATightenedLimit(const test::FirmwareRig& probe, double upper,
 // Property: over limits, lags and fault times around the approach to the limit.
 TEST(FirmwareLimits, ATargetNeverPassesATightenedLimitWithLaggingDrivesOrAFaultWhileBraking) {
   test::FirmwareRig probe;  // q0 and the joint names
+  // Fault cycles relative to the first cycle the elbow target is within 5 mrad of the limit.
+  // Under asan / qemu (test::kReducedWork) two of the six: one before the elbow nears its
+  // limit (-10) and one while it brakes onto it (+30), for every limit and lag, with the same
+  // checks; each run is ~4 800 cycles of the whole firmware, and the 42 runs took 139 s under
+  // ASan and 192 s under qemu. The release build still runs all six offsets (42 runs).
+  const std::vector<int> fault_offsets =
+      test::kReducedWork ? std::vector<int>{-10, 30} : std::vector<int>{-40, -10, 0, 10, 30, 80};
   int runs = 0;
   for (const double upper : {2.05, 2.06}) {
     for (const double lag : {0.0, 0.002, 0.005}) {
@@ -284,7 +293,7 @@ TEST(FirmwareLimits, ATargetNeverPassesATightenedLimitWithLaggingDrivesOrAFaultW
       ASSERT_GE(plain.near_cycle, 0) << "the approach no longer comes near the limit: no test";
       EXPECT_LE(plain.highest, upper + kLimitTol) << "lag " << lag;
       ++runs;
-      for (const int dk : {-40, -10, 0, 10, 30, 80}) {
+      for (const int dk : fault_offsets) {
         const ElbowRun f = runElbowAtATightenedLimit(probe, upper, lag, plain.near_cycle + dk);
         EXPECT_EQ(f.final_state, SupervisorState::kStopped) << "fault at near + " << dk;
         EXPECT_LE(f.highest, upper + kLimitTol) << "limit " << upper << ", lag " << lag << ", fault at near + " << dk;
@@ -292,7 +301,7 @@ TEST(FirmwareLimits, ATargetNeverPassesATightenedLimitWithLaggingDrivesOrAFaultW
       }
     }
   }
-  EXPECT_EQ(runs, 42);
+  EXPECT_EQ(runs, 6 * (1 + static_cast<int>(fault_offsets.size())));  // 42 in the release build
 }
 
 // A really infeasible QP while the arm moves (the kQpFallback case above only feeds a NaN

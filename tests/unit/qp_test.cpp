@@ -12,6 +12,7 @@
 #include "ramo/core/qp/qp.hpp"
 #include "support/qp_kkt.hpp"
 #include "support/qp_sequence.hpp"
+#include "support/reduced_work.hpp"
 
 namespace ramo {
 namespace {
@@ -347,7 +348,11 @@ TEST(Qp, CrashStartOnRandomDegenerateProblems) {
   std::mt19937_64 rng(5150);
   int used = 0;
   double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
+  // Under asan / qemu (test::kReducedWork) the first 500 problems of the same seeded
+  // sequence (the same crash, plain and repeat solves, every check live); the release
+  // build still checks all 2 000.
+  constexpr int kProblems = test::fullOrReduced(2000, 500);
+  for (int k = 0; k < kProblems; ++k) {
     test::RandomQpShape shape;
     shape.n_dense = std::uniform_int_distribution<int>(12, 40)(rng);
     shape.n_slack = std::uniform_int_distribution<int>(std::max(0, 20 - shape.n_dense), 20)(rng);
@@ -370,8 +375,8 @@ TEST(Qp, CrashStartOnRandomDegenerateProblems) {
     ASSERT_EQ(again->x.head(p->n), xc->x.head(p->n)) << k;
     ASSERT_EQ(again->iterations, xc->iterations) << k;
   }
-  EXPECT_GT(used, 1000);  // the path under test is really taken
-  std::printf("crash used in %d of 2000, worst scaled KKT residual %.3g\n", used, worst);
+  EXPECT_GT(used, kProblems / 2);  // the path under test is really taken
+  std::printf("crash used in %d of %d, worst scaled KKT residual %.3g\n", used, kProblems, worst);
 }
 
 // A warm set of 40 bounds whose multipliers all turn negative: the set-up drops them one

@@ -125,14 +125,15 @@ TEST(Sim, ObstacleAndGoalBlockedChangeTheRun) {
 }
 
 TEST(Sim, TwoRunsAreByteIdentical) {
-  SimOptions o1, o2;
-  o1.out_dir = outDir("det1");
+  // The first run is the shared one of scenario A (run(), the same SimOptions but for the
+  // folder; made here if no test before made it), the second a fresh run in its own folder:
+  // one A run less than two fresh ones (~17 s under ASan), the same comparison.
+  const SimResult& r1 = run("A_gripper_cylinder_obstacle");
+  SimOptions o2;
   o2.out_dir = outDir("det2");
-  const std::string f = src("config/scenarios/A_gripper_cylinder_obstacle.yaml");
-  const SimResult r1 = runScenarioFile(f, o1);
-  const SimResult r2 = runScenarioFile(f, o2);
-  const std::string s1 = slurp(o1.out_dir + "/signals.csv"), s2 = slurp(o2.out_dir + "/signals.csv");
-  const std::string b1 = slurp(o1.out_dir + "/bus.log"), b2 = slurp(o2.out_dir + "/bus.log");
+  const SimResult r2 = runScenarioFile(src("config/scenarios/A_gripper_cylinder_obstacle.yaml"), o2);
+  const std::string s1 = slurp(r1.out_dir + "/signals.csv"), s2 = slurp(o2.out_dir + "/signals.csv");
+  const std::string b1 = slurp(r1.out_dir + "/bus.log"), b2 = slurp(o2.out_dir + "/bus.log");
   EXPECT_GT(s1.size(), 100000u);
   EXPECT_GT(b1.size(), 100000u);
   EXPECT_TRUE(s1 == s2);
