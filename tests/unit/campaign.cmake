@@ -5,7 +5,6 @@
 if(RAMO_BUILD_TOOLS)
   ramo_add_test(test_campaign SOURCES ${CMAKE_CURRENT_LIST_DIR}/campaign_test.cpp LIBS ramo::sim LABELS unit sim)
   set_tests_properties(test_campaign PROPERTIES TIMEOUT 600)
-  ramo_test_reduced_work(test_campaign)  # the --jobs determinism campaign over 2 s, not 4, under asan
   if(NOT RAMO_SANITIZED AND NOT RAMO_ALLOC_CHECK)
     # 20 runs cannot resolve the files' 200-run thresholds (one run is 5 %): the smoke runs
     # allow one miss in 20 (-> 0.9 met) and keep "no contact" at the file's value (0.99 of 20:

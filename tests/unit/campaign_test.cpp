@@ -8,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "../support/reduced_work.hpp"
 #include "../support/source_path.hpp"
 #include "ramo/sim/campaign.hpp"
 #include "ramo/sim/scene.hpp"
@@ -232,16 +231,10 @@ TEST(CampaignDraws, CrossingSolidsAppearClearOfTheArmAndMissItsMount) {
 }
 
 TEST(CampaignRun, SummariesAreByteIdenticalForAnyJobCount) {
-  // Under asan (test::kReducedWork) each run lasts 2 s, the crossing within it at [0.5, 1.5] s
-  // (the same draws, crossing solid, job split and summary files; half the cycles, ~20x dearer
-  // there); the release build still runs 4 s with the crossing at [1, 3] s.
-  const std::string path = writeCampaign("jobs", test::kReducedWork
-                                                     ? "base: ../scenarios/A0_gripper_cylinder.yaml\nruns: 3\nseed: 9\nduration: 2.0\n"
-                                                       "expected: {outcome: goal_reached}\n"
-                                                       "vary:\n  object: {x: [-0.02, 0.02]}\n  crossing: {size: [0.03, 0.04], time: [0.5, 1.5]}\n"
-                                                     : "base: ../scenarios/A0_gripper_cylinder.yaml\nruns: 3\nseed: 9\nduration: 4.0\n"
-                                                       "expected: {outcome: goal_reached}\n"
-                                                       "vary:\n  object: {x: [-0.02, 0.02]}\n  crossing: {size: [0.03, 0.04], time: [1, 3]}\n");
+  const std::string path = writeCampaign("jobs",
+                                         "base: ../scenarios/A0_gripper_cylinder.yaml\nruns: 3\nseed: 9\nduration: 4.0\n"
+                                         "expected: {outcome: goal_reached}\n"
+                                         "vary:\n  object: {x: [-0.02, 0.02]}\n  crossing: {size: [0.03, 0.04], time: [1, 3]}\n");
   const Campaign c = loadCampaign(path);
   std::filesystem::remove(path);
   CampaignOptions o1, o2;
@@ -257,7 +250,7 @@ TEST(CampaignRun, SummariesAreByteIdenticalForAnyJobCount) {
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, b) << f;
   }
-  // 4 s (2 s) cannot reach the goal: every run misses it and keeps its outputs.
+  // 4 s cannot reach the goal: every run misses it and keeps its outputs.
   EXPECT_EQ(r1.expected_met, 0);
   for (const RunRecord& r : r1.runs) {
     EXPECT_EQ(r.outcome == RunOutcome::kTimeout || r.outcome == RunOutcome::kContact || r.outcome == RunOutcome::kBlocked, true);
