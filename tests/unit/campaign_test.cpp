@@ -188,8 +188,8 @@ TEST(CampaignDraws, CrossingSolidsAppearClearOfTheArmAndMissItsMount) {
   // A path from near the mount outwards, and an arm: the J1 column (0, 0, 0)-(0, 0, 0.4),
   // a shoulder housing along the J2 axis (y) at z 0.4, and a link out to the tool.
   NominalPath n;
-  n.axis_dir = {Vec3::UnitZ(), Vec3::UnitY()};
-  n.axis_origin = {Vec3::Zero(), Vec3(0.0, 0.0, 0.4)};
+  n.axis_dir = Vec3::UnitZ();
+  n.axis_origin = Vec3::Zero();
   n.capsule_radius = {0.06, 0.07, 0.05};
   n.capsule_link = {"shoulder", "shoulder", "arm"};
   n.tool_radius = {0.04};

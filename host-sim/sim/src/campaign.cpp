@@ -528,7 +528,7 @@ struct FixedPart {
 FixedPart mountColumn(const NominalPath& n) {
   FixedPart m;
   if (n.arm.empty()) return m;
-  const Vec3 o = n.axis_origin[0], u = n.axis_dir[0].normalized();
+  const Vec3 o = n.axis_origin, u = n.axis_dir.normalized();
   double lo = 1e9, hi = -1e9;
   for (std::size_t j = 0; j < n.arm[0].size(); ++j) {
     for (double a = -2.0; a <= 2.0; a += 0.005) {

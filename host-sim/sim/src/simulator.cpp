@@ -639,10 +639,8 @@ void runDeployment(const Scenario& sc, const SimOptions& opt, SimResult& res) {
         for (int i = 0; i < cfg.tool_hull.count; ++i) tool.push_back(kin.tool * cfg.tool_hull.spheres[static_cast<std::size_t>(i)].centre);
         res.tool_sphere_path.push_back(std::move(tool));
         if (res.arm_path.size() == 1) {
-          for (std::size_t j = 0; j < 2; ++j) {
-            res.axis_origin[j] = kin.origin_world[j];
-            res.axis_dir[j] = kin.axis_world[j];
-          }
+          res.axis_origin = kin.origin_world[0];
+          res.axis_dir = kin.axis_world[0];
         }
       }
     }

@@ -12,7 +12,7 @@
 ///    hull, or without a model the link hull's spheres; a model is the better choice: the
 ///    link hull covers the arm with room to spare, and an obstacle pressed into that room
 ///    would be removed with the arm's points, so the controller would see it stay at the
-///    margin while it goes in (the A campaigns' arm contacts, session 14);
+///    margin while it goes in (docs/firmware.md, "Self-filter");
 ///  - the object: every point within the object's solid (in {obj}) grown by
 ///    `object_margin`, at the newest object pose published before the frame.
 ///

@@ -5,7 +5,6 @@
 /// to the controller is judged and how an integrator validates a cell before the robot
 /// moves. Host-side code: allocates, throws config::ConfigError(file, line, what).
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -113,7 +112,7 @@ struct NominalPath {
   std::vector<std::vector<std::pair<Vec3, Vec3>>> arm;  ///< [sample][capsule] segment ends, world
   std::vector<std::vector<Vec3>> tool;                  ///< [sample][sphere] the tool hull's centres, world
   std::vector<double> tool_radius;
-  std::array<Vec3, 2> axis_origin{Vec3::Zero(), Vec3::Zero()}, axis_dir{Vec3::UnitZ(), Vec3::UnitZ()};  ///< joints 1, 2, world
+  Vec3 axis_origin = Vec3::Zero(), axis_dir = Vec3::UnitZ();  ///< joint 1's axis at the start, world
   [[nodiscard]] double length() const { return arc.empty() ? 0.0 : arc.back(); }
   /// Point at a fraction of the length (clamped to [0, 1]) and the time the nominal run was there.
   void at(double fraction, Vec3& point, double& time) const;

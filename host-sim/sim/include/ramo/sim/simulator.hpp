@@ -4,7 +4,6 @@
 /// (docs/scenario-format.md) on a simulated clock, deterministically, and writes
 /// signals.csv, bus.log, metrics.json and report_data.json (docs/report-data.md).
 
-#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,9 +52,9 @@ struct SimResult {
   /// With record_arm_path: the task's tool-hull spheres at each tool_path_t (centre, world; radius).
   std::vector<std::vector<Vec3>> tool_sphere_path;
   std::vector<double> tool_sphere_radius;
-  /// With record_arm_path: the first two joints' axes at the start (a point on each and its
-  /// unit direction, world): no joint moves a point of the first (the campaigns' mount column).
-  std::array<Vec3, 2> axis_origin{Vec3::Zero(), Vec3::Zero()}, axis_dir{Vec3::UnitZ(), Vec3::UnitZ()};
+  /// With record_arm_path: the first joint's axis at the start (a point on it and its unit
+  /// direction, world): no joint moves a point of it (the campaigns' mount column).
+  Vec3 axis_origin = Vec3::Zero(), axis_dir = Vec3::UnitZ();
   std::uint64_t cycles = 0;
   double max_step_us = 0.0;               ///< wall clock, worst application cycle (not deterministic)
   std::vector<std::string> faults;        ///< supervisor fault reasons (fwFaultText)
