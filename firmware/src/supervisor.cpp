@@ -139,10 +139,12 @@ void Application<D>::supervise(std::int64_t now_ns, std::int64_t lateness_ns) {
         // Warm-up: one discarded step from the started task ("save, step, restore": the
         // controller's State is everything a step carries on, so the restored controller
         // is bit for bit the one start() left). The first step of a freshly started task
-        // touches its storage and code for the first time and takes 3-5x a normal cycle
-        // (bench_controller, first_us: ~0.25 ms against ~0.05 ms); paying that here, in a
-        // cycle without motion, keeps the first Approach cycle like every other.
-        // Deterministic: the same inputs give the same warm-up.
+        // costs 3-5x a normal cycle: some of it is the first touch of its storage and code
+        // (bench_controller, first_us), most is the start posture's own work (every
+        // instance hull ahead of the tool, a cold QP: measured in session 14, README bench
+        // row), which the first Approach cycle then does again. Paying the first touch here,
+        // in a cycle without motion, keeps the first Approach cycle within the moving
+        // cycles' worst case. Deterministic: the same inputs give the same warm-up.
         const std::int64_t w0 = clock != nullptr ? clock() : 0;
         const bool started = ctl_->start(in_) == ControllerStatus::kOk;
         if (started) {
